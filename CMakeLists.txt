@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(navd VERSION 0.1.0 LANGUAGES CXX)
+
+# Release with -O2 by default (CMake's Release default is -O3; we want the documented -O2).
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags" FORCE)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+list(APPEND CMAKE_MODULE_PATH "/usr/share/cmake/geographiclib" "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(NAVD_BUILD_TESTS "Build GoogleTest tests" ON)
+option(NAVD_BUILD_BENCH "Build Google Benchmark programs" ON)
+option(NAVD_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
+
+# Warnings for our own targets only (never overwrite CMAKE_CXX_FLAGS wholesale).
+add_library(navd_warnings INTERFACE)
+target_compile_options(navd_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(GeographicLib REQUIRED)
+find_package(Threads REQUIRED)
+
+enable_testing()
+
+# Each room is added once it has something real in it.
+foreach(room nav drivers sim daemon tui)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt")
+    add_subdirectory(${room})
+  endif()
+endforeach()
+
+if(NAVD_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(NAVD_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,119 @@
+// Plain option structs for the navigation core, in physical units, with defaults.
+// The daemon and simulator fill them from TOML; the core never reads files.
+#pragma once
+#include <cstddef>
+
+#include "nav/rotation.hpp"
+
+namespace nav {
+
+constexpr double kDegToRad = M_PI / 180.0;
+constexpr double kRadToDeg = 180.0 / M_PI;
+
+/// Inertial sensor error spec (one value for all three axes of each triad).
+struct ImuNoise {
+  double gyro_arw_rad_per_sqrt_s;            ///< angle random walk
+  double gyro_bias_instability_radps;        ///< 1-sigma of the Gauss-Markov bias
+  double gyro_bias_tau_s;                    ///< its correlation time
+  double gyro_rrw_radps_per_sqrt_s;          ///< rate random walk
+  double gyro_bias_initial_sigma_radps;      ///< turn-on bias uncertainty
+  double accel_vrw_mps_per_sqrt_s;           ///< velocity random walk
+  double accel_bias_instability_mps2;
+  double accel_bias_tau_s;
+  double accel_rrw_mps2_per_sqrt_s;
+  double accel_bias_initial_sigma_mps2;
+
+  /// The paper's FOG-100 (table 1) with a navigation-grade accelerometer (see docs/navigation.md).
+  static constexpr ImuNoise fog100() {
+    return ImuNoise{
+        .gyro_arw_rad_per_sqrt_s = 0.003 * kDegToRad / 60.0,      // 0.003 deg/sqrt(h)
+        .gyro_bias_instability_radps = 0.005 * kDegToRad / 3600,  // 0.005 deg/h
+        .gyro_bias_tau_s = 3600.0,
+        .gyro_rrw_radps_per_sqrt_s = 0.01 * kDegToRad / 3600 / 60,  // 0.01 deg/h/sqrt(h)
+        .gyro_bias_initial_sigma_radps = 0.01 * kDegToRad / 3600,   // 0.01 deg/h after turn-on
+        .accel_vrw_mps_per_sqrt_s = 0.02 / 60.0,                    // 0.02 m/s/sqrt(h)
+        .accel_bias_instability_mps2 = 10e-6 * 9.80665,             // 10 ug
+        .accel_bias_tau_s = 3600.0,
+        .accel_rrw_mps2_per_sqrt_s = 0.0,
+        .accel_bias_initial_sigma_mps2 = 50e-6 * 9.80665,           // 50 ug
+    };
+  }
+};
+
+struct DvlSpec {
+  double sigma_fraction_of_speed = 0.004;  ///< 0.4 % of speed (paper table 7)
+  double sigma_floor_mps = 0.002;          ///< + 2 mm/s per axis
+  Vec3 lever_b_m = Vec3::Zero();           ///< DVL phase centre in body FRD
+  double max_speed_mps = 10.0;             ///< refuse above this (implausible)
+};
+
+struct GnssSpec {
+  Vec3 lever_b_m = Vec3::Zero();           ///< antenna phase centre in body FRD
+  /// Time-correlated GNSS position error modelled as a first-order Gauss-Markov state
+  /// per axis; 0 disables it (white-noise receiver model).
+  double bias_sigma_horizontal_m = 0.0;
+  double bias_sigma_vertical_m = 0.0;
+  double bias_tau_s = 300.0;
+  double heading_offset_rad = 0.0;         ///< dual-antenna baseline yaw relative to body x
+};
+
+struct DepthSpec {
+  Vec3 lever_b_m = Vec3::Zero();
+  double surface_height_m = 0.0;  ///< ellipsoidal height of the sea surface (geoid + tide)
+};
+
+/// DVL mounting: angles alpha, beta, gamma about DVL x, y, z (C_b_d = Rz(g) Ry(b) Rx(a)) and the
+/// scale factor k of (1+k) v_d = C_d_b (C_b_n v_n + w_nb_b x l_b).
+struct DvlCalibration {
+  Vec3 misalignment_rad = Vec3::Zero();
+  double scale_factor = 0.0;
+  Vec3 sigma_misalignment_rad = Vec3::Constant(0.05 * kDegToRad);
+  double sigma_scale_factor = 0.0005;
+};
+
+struct CalibrationConfig {
+  Vec3 prior_sigma_misalignment_rad = Vec3::Constant(5.0 * kDegToRad);  ///< calibrate-mode restart
+  double prior_sigma_scale_factor = 0.10;
+  /// Convergence: sigma below these...
+  Vec3 converged_sigma_misalignment_rad = Vec3(1.0 * kDegToRad, 0.1 * kDegToRad, 0.15 * kDegToRad);
+  double converged_sigma_scale_factor = 0.0015;
+  /// ...and estimate stable (max - min within the window below these).
+  double stable_window_s = 120.0;
+  Vec3 stable_band_misalignment_rad = Vec3(0.5 * kDegToRad, 0.05 * kDegToRad, 0.05 * kDegToRad);
+  double stable_band_scale_factor = 0.001;
+  /// Sanity bounds on an estimate that may be accepted.
+  double max_misalignment_rad = 10.0 * kDegToRad;
+  double max_abs_scale_factor = 0.25;
+  /// Parameters whose sigma stays above this fraction of the prior are "insufficiently excited".
+  double insufficient_excitation_ratio = 0.5;
+  /// A GNSS fix returning after a gap is distrusted for this long (antenna just surfaced).
+  double gnss_reacquire_distrust_s = 30.0;
+  /// Gaps longer than this pause the estimation (GNSS or DVL bottom lock).
+  double aiding_gap_s = 3.0;
+};
+
+struct AlignmentConfig {
+  double coarse_duration_s = 300.0;       ///< inertial-frame gyrocompassing window
+  double fine_attitude_sigma_rad = 0.2 * kDegToRad;  ///< fine alignment done when heading sigma below
+  double level_sigma_rad = 0.05 * kDegToRad;
+  double moving_speed_mps = 0.8;          ///< above: use in-motion alignment from GNSS
+  double zero_velocity_sigma_mps = 0.5;   ///< moored pseudo-measurement (waves move the vessel)
+  double moored_position_sigma_m = 5.0;   ///< mooring watch circle
+};
+
+struct NavigatorConfig {
+  ImuNoise imu = ImuNoise::fog100();
+  DvlSpec dvl;
+  GnssSpec gnss;
+  DepthSpec depth;
+  CalibrationConfig calibration;
+  AlignmentConfig alignment;
+  double gate_probability = 0.9999;       ///< chi-square gate on the normalized innovation
+  double max_latency_s = 0.5;             ///< oldest measurement applied at its time of validity
+  std::size_t history_capacity = 1024;    ///< state history ring (>= max_latency * IMU rate)
+  double covariance_interval_s = 0.05;    ///< P propagated with an accumulated transition matrix
+  double dvl_misalignment_process_radps = 0.0;  ///< random walk on calibration states (0 = constant)
+  double dvl_scale_process_per_s = 0.0;
+};
+
+}  // namespace nav

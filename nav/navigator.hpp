@@ -1,0 +1,75 @@
+// The navigation core's one entry point. The simulator, the replay tool and the daemon's
+// 100 Hz thread all call it the same way:
+//   Navigator nav(config);
+//   nav.initialize(init)          // known start (sim, restart) -- or nav.start_alignment(...)
+//   nav.propagate(imu_sample)     // every IMU sample, in time order
+//   nav.update(measurement)       // whenever one arrives, stamped with its time of validity
+//   nav.solution()                // snapshot after any call
+//   nav.calibration()             // DVL calibration manager (calibrate / navigate, accept / reject)
+// Pure and deterministic: no I/O, no threads, no clocks; no heap allocation per sample.
+#pragma once
+#include <memory>
+
+#include "nav/calibration_manager.hpp"
+#include "nav/config.hpp"
+#include "nav/measurements.hpp"
+#include "nav/solution.hpp"
+
+namespace nav {
+
+/// A known starting state (e.g. from the simulator's truth, a restart, or an external alignment).
+struct InitialState {
+  Time t;
+  Geodetic position;
+  Vec3 velocity_n_mps = Vec3::Zero();
+  Vec3 rpy_rad = Vec3::Zero();
+  Vec3 sigma_position_ned_m = Vec3(5.0, 5.0, 5.0);
+  Vec3 sigma_velocity_ned_mps = Vec3::Constant(0.1);
+  Vec3 sigma_attitude_rad = Vec3(0.05 * kDegToRad, 0.05 * kDegToRad, 0.2 * kDegToRad);  ///< N, E, D tilt
+  Vec3 gyro_bias_radps = Vec3::Zero();
+  Vec3 accel_bias_mps2 = Vec3::Zero();
+};
+
+class EskfCore;  // the error-state filter (nav/eskf.hpp)
+class Aligner;   // alignment state machine (nav/alignment.hpp)
+
+class Navigator {
+ public:
+  explicit Navigator(const NavigatorConfig& config, const DvlCalibration& stored = {});
+  ~Navigator();
+  Navigator(const Navigator&) = delete;
+  Navigator& operator=(const Navigator&) = delete;
+
+  /// Start from a known state: the filter runs at once (phase Navigating).
+  void initialize(const InitialState& init);
+  /// Start self-alignment at a roughly known position (GNSS or operator): moored
+  /// gyrocompassing, or in-motion alignment once GNSS shows the vehicle under way.
+  void start_alignment(Time t, const Geodetic& approximate_position);
+
+  StepStatus propagate(const ImuSample& s);
+
+  UpdateResult update(const GnssPosition& m);
+  UpdateResult update(const GnssVelocity& m);
+  UpdateResult update(const GnssHeading& m);
+  UpdateResult update(const DvlVelocity& m);
+  UpdateResult update(const Depth& m);
+
+  const Solution& solution() const { return solution_; }
+  CalibrationManager& calibration() { return *calibration_; }
+  const CalibrationManager& calibration() const { return *calibration_; }
+  const NavigatorConfig& config() const { return config_; }
+  /// The filter itself, for tests and diagnostics (consistency checks read P).
+  const EskfCore& filter() const { return *eskf_; }
+
+ private:
+  void publish();
+  UpdateResult finish(MeasurementKind k, const UpdateResult& r);
+
+  NavigatorConfig config_;
+  std::unique_ptr<EskfCore> eskf_;
+  std::unique_ptr<Aligner> aligner_;
+  std::unique_ptr<CalibrationManager> calibration_;
+  Solution solution_;
+};
+
+}  // namespace nav

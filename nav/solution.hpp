@@ -1,0 +1,74 @@
+// What the core publishes after every step: the snapshot the daemon, the simulator, the
+// replay tool and the TUI read. Plain data, copyable, no pointers.
+#pragma once
+#include <array>
+#include <cstdint>
+
+#include "nav/config.hpp"
+#include "nav/earth.hpp"
+#include "nav/time.hpp"
+
+namespace nav {
+
+enum class MeasurementKind : std::uint8_t { GnssPosition, GnssVelocity, GnssHeading, Dvl, Depth, ZeroVelocity, kCount };
+constexpr std::size_t kMeasurementKinds = static_cast<std::size_t>(MeasurementKind::kCount);
+const char* to_string(MeasurementKind k);
+
+enum class UpdateStatus : std::uint8_t {
+  Accepted,
+  RejectedGate,        ///< normalized innovation outside the chi-square gate
+  RejectedInvalid,     ///< NaN/inf or implausible value in the input
+  RejectedTooLate,     ///< older than max_latency_s (or than the history)
+  RejectedFuture,      ///< time of validity more than one IMU interval ahead
+  RejectedNotReady,    ///< filter not initialised / still in coarse alignment
+  RejectedNumerical,   ///< innovation covariance not positive definite or result not finite
+  kCount
+};
+constexpr std::size_t kUpdateStatuses = static_cast<std::size_t>(UpdateStatus::kCount);
+const char* to_string(UpdateStatus s);
+
+struct UpdateResult {
+  UpdateStatus status = UpdateStatus::Accepted;
+  double nis = 0.0;       ///< normalized innovation squared (y^T S^-1 y)
+  int dof = 0;            ///< its degrees of freedom
+  double gate = 0.0;      ///< chi-square threshold used
+  bool ok() const { return status == UpdateStatus::Accepted; }
+};
+
+enum class StepStatus : std::uint8_t { Ok, RejectedInvalid, RejectedTimeOrder, RejectedNumerical };
+const char* to_string(StepStatus s);
+
+enum class AlignPhase : std::uint8_t { Uninitialised, Coarse, Fine, Navigating };
+const char* to_string(AlignPhase p);
+
+struct Counters {
+  std::array<std::array<std::uint64_t, kUpdateStatuses>, kMeasurementKinds> updates{};
+  std::uint64_t imu_samples = 0;
+  std::uint64_t imu_rejected = 0;
+  std::uint64_t numerical_resets = 0;
+  std::uint64_t count(MeasurementKind k, UpdateStatus s) const {
+    return updates[static_cast<std::size_t>(k)][static_cast<std::size_t>(s)];
+  }
+};
+
+struct Solution {
+  Time t;
+  AlignPhase phase = AlignPhase::Uninitialised;
+  Geodetic position;                 ///< IMU reference point
+  Vec3 velocity_n_mps = Vec3::Zero();
+  Vec3 rpy_rad = Vec3::Zero();       ///< roll, pitch, yaw (ZYX)
+  Vec3 sigma_position_ned_m = Vec3::Zero();
+  Vec3 sigma_velocity_ned_mps = Vec3::Zero();
+  Vec3 sigma_attitude_rad = Vec3::Zero();  ///< NED-frame tilt N, E and heading (D) errors
+  Vec3 angular_rate_b_radps = Vec3::Zero();    ///< bias-corrected w_ib_b
+  Vec3 specific_force_b_mps2 = Vec3::Zero();   ///< bias-corrected f_b
+  Vec3 gyro_bias_radps = Vec3::Zero();
+  Vec3 accel_bias_mps2 = Vec3::Zero();
+  Vec3 sigma_gyro_bias_radps = Vec3::Zero();
+  Vec3 sigma_accel_bias_mps2 = Vec3::Zero();
+  DvlCalibration dvl;                ///< current estimate (or the stored one in navigate mode)
+  Vec3 gnss_bias_ned_m = Vec3::Zero();
+  Counters counters;
+};
+
+}  // namespace nav

@@ -1,0 +1,47 @@
+// Strapdown inertial mechanization in the local-level NED frame (Savage 1998; Groves 2013
+// ch. 5.4): delta-angle/delta-velocity increments, two-sample coning and sculling
+// corrections, quaternion attitude, Earth-rate, transport-rate and Coriolis terms,
+// latitude/longitude/height integration. Works at any IMU rate (50-1000 Hz).
+#pragma once
+#include "nav/earth.hpp"
+#include "nav/measurements.hpp"
+
+namespace nav {
+
+/// Whole-value navigation state of the IMU reference point.
+struct NavState {
+  Time t;
+  Geodetic position;
+  Vec3 v_n_mps = Vec3::Zero();
+  Quat q_n_b = Quat::Identity();  ///< rotates body vectors into NED (C_n_b)
+};
+
+/// Bias-corrected increments of one interval, as used by the mechanization.
+struct Increments {
+  double dt_s = 0.0;
+  Vec3 dtheta_b_rad = Vec3::Zero();
+  Vec3 dvel_b_mps = Vec3::Zero();
+};
+
+class Strapdown {
+ public:
+  /// Starts from s; the next step has no previous increments (first-sample coning terms are zero).
+  void reset(const NavState& s);
+  /// Advances the state over one interval ending at t with increments inc.
+  void step(Time t, const Increments& inc);
+  const NavState& state() const { return state_; }
+  NavState& mutable_state() { return state_; }
+  /// Specific force in NED of the last interval (for the error model's f x phi term).
+  const Vec3& specific_force_n_mps2() const { return f_n_; }
+  /// Enables / disables the coning and sculling corrections (for the comparison test).
+  void set_high_order_corrections(bool on) { corrections_ = on; }
+
+ private:
+  NavState state_;
+  Increments prev_;
+  bool has_prev_ = false;
+  bool corrections_ = true;
+  Vec3 f_n_ = Vec3::Zero();
+};
+
+}  // namespace nav

@@ -1,0 +1,22 @@
+// KVH raw frame -> SI increments, with per-axis validity and plausibility checks.
+// Units and delta/rate come from KvhConfig (unconfirmed defaults, see kvh_types.hpp).
+#pragma once
+#include <array>
+#include <optional>
+
+#include "drivers/common/frame_result.hpp"
+#include "drivers/kvh/kvh_types.hpp"
+
+namespace drivers {
+
+/// Fills `out` (except t_rx_ns and lost_before). Returns a reason when the frame
+/// must be rejected: a valid-flagged axis that is NaN/inf or beyond the limits.
+/// Axes flagged invalid by the status byte are zeroed and not checked.
+std::optional<RejectReason> kvh_to_si(const KvhRawFrame& raw, const KvhConfig& cfg, KvhSample& out) noexcept;
+
+/// Inverse of kvh_to_si for the encoder/simulator: SI increments over one
+/// nominal period -> wire values in the configured units.
+KvhRawFrame kvh_from_si(const std::array<double, 3>& dtheta_rad, const std::array<double, 3>& dv_mps,
+                        const KvhConfig& cfg) noexcept;
+
+}  // namespace drivers

@@ -1,0 +1,32 @@
+#include "drivers/transport/rate_limited_log.hpp"
+
+#include <ctime>
+
+namespace drivers {
+
+MonoTimeNs mono_now_ns() noexcept {
+  timespec ts{};
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<MonoTimeNs>(ts.tv_sec) * 1'000'000'000 + ts.tv_nsec;
+}
+
+void RateLimitedLog::operator()(std::string_view msg) {
+  if (!log_) return;
+  const MonoTimeNs now = clock_ ? clock_() : mono_now_ns();
+  if (have_last_ && msg == last_ && now - last_t_ < interval_ns_) {
+    ++suppressed_;
+    ++suppressed_total_;
+    return;
+  }
+  if (suppressed_ && msg == last_) {
+    log_(std::string(msg) + " (repeated " + std::to_string(suppressed_) + " more times)");
+  } else {
+    log_(msg);
+  }
+  suppressed_ = 0;
+  last_.assign(msg);
+  last_t_ = now;
+  have_last_ = true;
+}
+
+}  // namespace drivers

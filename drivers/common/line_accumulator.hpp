@@ -1,7 +1,8 @@
 // LineAccumulator<Capacity>: a fixed-capacity framer for text-line protocols
 // (NMEA 0183, Water Linked JSON/wrz, RDI PD6, Valeport).
 //
-// - A line ends at LF; one trailing CR is stripped. Lines of only CR/LF are
+// - A line ends at LF; trailing CRs are stripped (receivers exist that send
+//   CR CR LF, e.g. gpsd's telit-pls83-w.log capture). Lines of only CR/LF are
 //   skipped silently (not garbage).
 // - Optional start characters (e.g. "$!" for NMEA, ":" for PD6, "{w" for Water
 //   Linked): bytes before a start character are garbage, skipped and counted
@@ -71,7 +72,7 @@ class LineAccumulator {
         case State::in_line: {
           if (b == '\n') {
             ++i;
-            if (len_ > 0 && buf_[len_ - 1] == '\r') --len_;
+            while (len_ > 0 && buf_[len_ - 1] == '\r') --len_;
             state_ = State::complete;
             return FrameResult::good(i);
           }

@@ -5,3 +5,13 @@ set(_tp_dir "${CMAKE_CURRENT_LIST_DIR}")
 add_executable(test_drivers_common "${_tp_dir}/common_test.cpp")
 target_link_libraries(test_drivers_common PRIVATE drivers_common GTest::gtest_main navd_warnings)
 gtest_discover_tests(test_drivers_common TEST_PREFIX "drivers_common.")
+
+# NMEA parser: fixtures from gpsd live beside the checkout (shared/data).
+set(NAVD_GPSD_NMEA_DIR "${PROJECT_SOURCE_DIR}/../shared/data/gpsd-nmea")
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(test_drivers_nmea
+  "${_tp_dir}/nmea_gpsd_fixtures_test.cpp")
+target_compile_definitions(test_drivers_nmea PRIVATE NAVD_GPSD_NMEA_DIR="${NAVD_GPSD_NMEA_DIR}")
+target_link_libraries(test_drivers_nmea PRIVATE drivers_nmea nlohmann_json::nlohmann_json
+  GTest::gtest_main navd_warnings)
+gtest_discover_tests(test_drivers_nmea TEST_PREFIX "drivers_nmea.")

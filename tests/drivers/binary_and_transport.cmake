@@ -7,3 +7,11 @@ if(TARGET drivers_kvh)
   gtest_discover_tests(test_drivers_kvh TEST_PREFIX "kvh." DISCOVERY_TIMEOUT 30
                        PROPERTIES TIMEOUT 60)
 endif()
+
+if(TARGET drivers_transport AND TARGET drivers_kvh)
+  add_executable(test_drivers_transport ${CMAKE_CURRENT_LIST_DIR}/transport_test.cpp)
+  target_link_libraries(test_drivers_transport PRIVATE drivers_transport drivers_kvh GTest::gtest_main navd_warnings)
+  # Real ptys (socat) and loopback sockets; every wait inside is bounded.
+  gtest_discover_tests(test_drivers_transport TEST_PREFIX "transport." DISCOVERY_TIMEOUT 30
+                       PROPERTIES TIMEOUT 60)
+endif()

@@ -28,8 +28,9 @@ find_package(Threads REQUIRED)
 enable_testing()
 
 # Each room is added once it has something real in it.
+set(NAVD_SKIP_ROOMS "" CACHE STRING "Rooms (and their tests) not to build, e.g. 'sim;drivers' (development aid)")
 foreach(room nav drivers sim daemon tui)
-  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt")
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${room}/CMakeLists.txt" AND NOT room IN_LIST NAVD_SKIP_ROOMS)
     add_subdirectory(${room})
   endif()
 endforeach()

@@ -21,6 +21,7 @@ enum class UpdateStatus : std::uint8_t {
   RejectedTooLate,     ///< older than max_latency_s (or than the history)
   RejectedFuture,      ///< time of validity more than one IMU interval ahead
   RejectedNotReady,    ///< filter not initialised / still in coarse alignment
+  RejectedUnavailable, ///< the sensor itself flags it (no DVL bottom lock, GNSS without fix)
   RejectedNumerical,   ///< innovation covariance not positive definite or result not finite
   kCount
 };

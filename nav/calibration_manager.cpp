@@ -1,0 +1,355 @@
+#include "nav/calibration_manager.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "nav/eskf.hpp"
+
+namespace nav {
+
+const char* to_string(CalibrationMode m) { return m == CalibrationMode::Navigate ? "navigate" : "calibrate"; }
+const char* to_string(CalibrationState s) {
+  switch (s) {
+    case CalibrationState::Idle: return "idle";
+    case CalibrationState::WaitingForPreconditions: return "waiting_for_preconditions";
+    case CalibrationState::Collecting: return "collecting";
+    case CalibrationState::Converged: return "converged";
+  }
+  return "?";
+}
+const char* to_string(CalibrationReason r) {
+  switch (r) {
+    case CalibrationReason::None: return "none";
+    case CalibrationReason::NotAligned: return "ins_not_fine_aligned";
+    case CalibrationReason::NoGnss: return "no_gnss";
+    case CalibrationReason::GnssReacquiring: return "gnss_reacquiring";
+    case CalibrationReason::NoBottomLock: return "no_bottom_lock";
+    case CalibrationReason::SigmaAboveThreshold: return "sigma_above_threshold";
+    case CalibrationReason::NotStable: return "estimate_not_stable";
+    case CalibrationReason::WindowNotFilled: return "stability_window_not_filled";
+    case CalibrationReason::OutOfBounds: return "estimate_out_of_bounds";
+  }
+  return "?";
+}
+const char* to_string(ParameterVerdict v) {
+  switch (v) {
+    case ParameterVerdict::Poor: return "poor";
+    case ParameterVerdict::Improving: return "improving";
+    case ParameterVerdict::Good: return "good";
+    case ParameterVerdict::InsufficientExcitation: return "insufficient_excitation";
+  }
+  return "?";
+}
+const char* cal_param_name(int i) {
+  static constexpr const char* names[] = {"alpha", "beta", "gamma", "scale_factor"};
+  return (i >= 0 && i < 4) ? names[i] : "?";
+}
+
+namespace {
+constexpr double kTwoPi = 2.0 * M_PI;
+constexpr double kStraightRateRadps = 0.5 * kDegToRad;
+constexpr double kStraightLegMin_s = 30.0;
+constexpr double kMovingSpeedMps = 0.3;
+/// Verdict hysteresis: "good" is entered below the threshold and left only above 1.2x it.
+constexpr double kHysteresis = 1.2;
+
+std::array<double, 4> values(const DvlCalibration& c) {
+  return {c.misalignment_rad.x(), c.misalignment_rad.y(), c.misalignment_rad.z(), c.scale_factor};
+}
+std::array<double, 4> sigmas(const DvlCalibration& c) {
+  return {c.sigma_misalignment_rad.x(), c.sigma_misalignment_rad.y(), c.sigma_misalignment_rad.z(),
+          c.sigma_scale_factor};
+}
+}  // namespace
+
+CalibrationManager::CalibrationManager(const CalibrationConfig& cfg, EskfCore& eskf, const DvlCalibration& stored)
+    : cfg_(cfg), eskf_(eskf), stored_(stored) {
+  window_.resize(static_cast<std::size_t>(std::max(2.0, cfg.stable_window_s)) + 1);
+  apply_to_filter(stored_, false);
+  status_.stored = stored_;
+  status_.estimate = stored_;
+}
+
+void CalibrationManager::apply_to_filter(const DvlCalibration& cal, bool estimated) {
+  eskf_.set_calibration(cal);
+  eskf_.set_calibration_estimated(estimated);
+}
+
+void CalibrationManager::set_stored(const DvlCalibration& cal) {
+  stored_ = cal;
+  status_.stored = cal;
+  if (status_.mode == CalibrationMode::Navigate) apply_to_filter(stored_, false);
+  ++status_.generation;
+}
+
+void CalibrationManager::start_calibration(Time t) {
+  DvlCalibration start = stored_;
+  start.sigma_misalignment_rad = cfg_.prior_sigma_misalignment_rad;
+  start.sigma_scale_factor = cfg_.prior_sigma_scale_factor;
+  apply_to_filter(start, false);  // estimation begins once the preconditions hold
+  const DvlCalibration stored = stored_;
+  const std::uint32_t gen = status_.generation + 1;
+  status_ = CalibrationStatus{};
+  status_.generation = gen;
+  status_.mode = CalibrationMode::Calibrate;
+  status_.state = CalibrationState::WaitingForPreconditions;
+  status_.reason = CalibrationReason::NotAligned;
+  status_.paused = true;
+  status_.started = t;
+  status_.stored = stored;
+  status_.estimate = start;
+  window_head_ = window_size_ = 0;
+  last_eval_ = t;
+  have_last_step_ = false;
+  straight_s_ = 0.0;
+  in_straight_ = false;
+  verdict_.fill(ParameterVerdict::Poor);
+  const auto prior = sigmas(start);
+  for (int i = 0; i < 4; ++i) {
+    status_.params[i].prior_sigma = prior[i];
+    status_.params[i].sigma = prior[i];
+  }
+  status_.instruction = next_instruction();
+}
+
+AcceptResult CalibrationManager::accept(std::array<bool, 4> which, bool force) {
+  AcceptResult r;
+  r.old_calibration = stored_;
+  if (status_.mode != CalibrationMode::Calibrate) {
+    r.reason = "not calibrating";
+    return r;
+  }
+  const DvlCalibration est = eskf_.calibration();
+  const auto v = values(est);
+  for (int i = 0; i < 4; ++i) {
+    if (!which[i]) continue;
+    const bool bounded = i < 3 ? std::fabs(v[i]) <= cfg_.max_misalignment_rad : std::fabs(v[i]) <= cfg_.max_abs_scale_factor;
+    if (!std::isfinite(v[i]) || !bounded) {
+      r.reason = "estimate outside the sanity bounds";
+      return r;
+    }
+    if (!force && status_.params[i].verdict != ParameterVerdict::Good) {
+      r.reason = "a selected parameter has not converged";
+      return r;
+    }
+  }
+  DvlCalibration next = stored_;
+  for (int i = 0; i < 3; ++i) {
+    if (which[i]) {
+      next.misalignment_rad[i] = est.misalignment_rad[i];
+      next.sigma_misalignment_rad[i] = est.sigma_misalignment_rad[i];
+    }
+  }
+  if (which[3]) {
+    next.scale_factor = est.scale_factor;
+    next.sigma_scale_factor = est.sigma_scale_factor;
+  }
+  stored_ = next;
+  apply_to_filter(stored_, false);
+  r.ok = true;
+  r.reason = "accepted";
+  r.new_calibration = next;
+  const std::uint32_t gen = status_.generation + 1;
+  status_ = CalibrationStatus{};
+  status_.generation = gen;
+  status_.stored = stored_;
+  status_.estimate = stored_;
+  return r;
+}
+
+void CalibrationManager::reject() {
+  apply_to_filter(stored_, false);
+  const std::uint32_t gen = status_.generation + 1;
+  status_ = CalibrationStatus{};
+  status_.generation = gen;
+  status_.stored = stored_;
+  status_.estimate = stored_;
+}
+
+void CalibrationManager::on_measurement(MeasurementKind kind, UpdateStatus st, Time t) {
+  if (kind == MeasurementKind::GnssPosition && st == UpdateStatus::Accepted) {
+    if (seen_gnss_ && seconds_between(last_gnss_, t) > cfg_.aiding_gap_s) {
+      gnss_gap_ = true;
+      gnss_gap_end_ = t;
+    }
+    last_gnss_ = t;
+    seen_gnss_ = true;
+  } else if (kind == MeasurementKind::Dvl && (st == UpdateStatus::Accepted || st == UpdateStatus::RejectedGate)) {
+    last_dvl_ = t;  // a gated DVL sample still shows bottom lock
+    seen_dvl_ = true;
+  }
+}
+
+void CalibrationManager::update_preconditions(const Solution& sol) {
+  CalibrationReason why = CalibrationReason::None;
+  if (sol.phase != AlignPhase::Navigating) {
+    why = CalibrationReason::NotAligned;
+  } else if (!seen_gnss_ || seconds_between(last_gnss_, sol.t) > cfg_.aiding_gap_s) {
+    why = CalibrationReason::NoGnss;
+  } else if (gnss_gap_ && seconds_between(gnss_gap_end_, sol.t) < cfg_.gnss_reacquire_distrust_s) {
+    why = CalibrationReason::GnssReacquiring;
+  } else if (!seen_dvl_ || seconds_between(last_dvl_, sol.t) > cfg_.aiding_gap_s) {
+    why = CalibrationReason::NoBottomLock;
+  }
+  const bool pause = why != CalibrationReason::None;
+  if (pause != status_.paused) {
+    if (pause) ++status_.manoeuvre.gaps;
+    eskf_.set_calibration_estimated(!pause);
+    status_.paused = pause;
+  }
+  if (pause) {
+    status_.state = status_.state == CalibrationState::Converged ? CalibrationState::Converged
+                                                                 : CalibrationState::WaitingForPreconditions;
+    status_.reason = why;
+  }
+}
+
+void CalibrationManager::on_step(const Solution& sol) {
+  if (status_.mode != CalibrationMode::Calibrate) return;
+  const double dt = have_last_step_ ? seconds_between(last_step_, sol.t) : 0.0;
+  const double yaw = sol.rpy_rad.z();
+  if (have_last_step_ && dt > 0) {
+    ManoeuvreProgress& m = status_.manoeuvre;
+    m.elapsed_s += dt;
+    const double speed = sol.velocity_n_mps.head<2>().norm();
+    m.speed_mps = speed;
+    const double dyaw = wrap_pi(yaw - last_yaw_rad_);
+    if (!status_.paused) {
+      m.collecting_s += dt;
+      m.distance_m += speed * dt;
+      if (speed > kMovingSpeedMps) {
+        m.heading_turned_rad += dyaw;
+        (dyaw > 0 ? m.starboard_turned_rad : m.port_turned_rad) += std::fabs(dyaw);
+        m.loops = (m.port_turned_rad + m.starboard_turned_rad) / kTwoPi;
+        m.min_speed_mps = m.collecting_s <= dt ? speed : std::min(m.min_speed_mps, speed);
+        m.max_speed_mps = std::max(m.max_speed_mps, speed);
+        const bool straight = std::fabs(dyaw) / dt < kStraightRateRadps;
+        straight_s_ = straight ? straight_s_ + dt : 0.0;
+        if (straight && !in_straight_ && straight_s_ >= kStraightLegMin_s) {
+          ++m.straight_legs;
+          in_straight_ = true;
+        }
+        if (!straight) in_straight_ = false;
+      }
+    }
+  }
+  last_step_ = sol.t;
+  last_yaw_rad_ = yaw;
+  have_last_step_ = true;
+  update_preconditions(sol);
+  if (seconds_between(last_eval_, sol.t) >= 1.0) {
+    last_eval_ = sol.t;
+    evaluate(sol);
+  }
+}
+
+void CalibrationManager::evaluate(const Solution& sol) {
+  const DvlCalibration est = eskf_.calibration();
+  status_.estimate = est;
+  const auto v = values(est);
+  const auto s = sigmas(est);
+  const std::array<double, 4> thr = {cfg_.converged_sigma_misalignment_rad.x(), cfg_.converged_sigma_misalignment_rad.y(),
+                                     cfg_.converged_sigma_misalignment_rad.z(), cfg_.converged_sigma_scale_factor};
+  const std::array<double, 4> band = {cfg_.stable_band_misalignment_rad.x(), cfg_.stable_band_misalignment_rad.y(),
+                                      cfg_.stable_band_misalignment_rad.z(), cfg_.stable_band_scale_factor};
+  if (!status_.paused) {
+    window_[window_head_] = v;
+    window_head_ = (window_head_ + 1) % window_.size();
+    window_size_ = std::min(window_size_ + 1, window_.size());
+  }
+  const bool window_full = window_size_ == window_.size();
+
+  bool all_sigma = true, all_stable = true, in_bounds = true;
+  double worst_info = 1e300;
+  double progress = 1.0;
+  for (int i = 0; i < 4; ++i) {
+    ParameterStatus& p = status_.params[i];
+    p.estimate = v[i];
+    p.sigma = s[i];
+    p.threshold = thr[i];
+    p.information_ratio = s[i] > 0 ? p.prior_sigma / s[i] : 1.0;
+    double lo = 1e300, hi = -1e300;
+    for (std::size_t k = 0; k < window_size_; ++k) {
+      lo = std::min(lo, window_[k][i]);
+      hi = std::max(hi, window_[k][i]);
+    }
+    p.spread = window_size_ > 0 ? hi - lo : 0.0;
+    const bool bounded = i < 3 ? std::fabs(v[i]) <= cfg_.max_misalignment_rad : std::fabs(v[i]) <= cfg_.max_abs_scale_factor;
+    in_bounds = in_bounds && bounded && std::isfinite(v[i]);
+    // Roll (alpha) is weakly observable at the surface: it joins the decision only when the
+    // manoeuvre has excited it (sigma well below its prior).
+    const bool excited = s[i] < cfg_.insufficient_excitation_ratio * p.prior_sigma;
+    p.required = i != kAlpha || excited;
+    const bool stable = window_full && p.spread <= band[i];
+    const bool was_good = verdict_[i] == ParameterVerdict::Good;
+    const bool sigma_ok = s[i] <= (was_good ? kHysteresis * thr[i] : thr[i]);
+    ParameterVerdict verdict;
+    if (sigma_ok && stable && bounded) verdict = ParameterVerdict::Good;
+    else if (!excited && status_.manoeuvre.collecting_s > cfg_.stable_window_s) verdict = ParameterVerdict::InsufficientExcitation;
+    else if (p.information_ratio > 1.5) verdict = ParameterVerdict::Improving;
+    else verdict = ParameterVerdict::Poor;
+    verdict_[i] = verdict;
+    p.verdict = verdict;
+    if (p.required) {
+      all_sigma = all_sigma && sigma_ok;
+      all_stable = all_stable && stable;
+      // Information progress on a log scale: 0 at the prior, 1 at the threshold.
+      const double need = std::log(std::max(p.prior_sigma / thr[i], 1.0 + 1e-9));
+      const double got = std::log(std::max(p.information_ratio, 1.0));
+      progress = std::min(progress, std::clamp(got / need, 0.0, 1.0));
+    }
+    if (p.information_ratio < worst_info) {
+      worst_info = p.information_ratio;
+      status_.weakest = i;
+    }
+  }
+  if (!status_.paused) {
+    if (!in_bounds) {
+      status_.state = CalibrationState::Collecting;
+      status_.reason = CalibrationReason::OutOfBounds;
+    } else if (!all_sigma) {
+      status_.state = CalibrationState::Collecting;
+      status_.reason = CalibrationReason::SigmaAboveThreshold;
+    } else if (!window_full) {
+      status_.state = CalibrationState::Collecting;
+      status_.reason = CalibrationReason::WindowNotFilled;
+    } else if (!all_stable) {
+      status_.state = CalibrationState::Collecting;
+      status_.reason = CalibrationReason::NotStable;
+    } else {
+      if (status_.state != CalibrationState::Converged)
+        status_.convergence_time_s = seconds_between(status_.started, sol.t);
+      status_.state = CalibrationState::Converged;
+      status_.reason = CalibrationReason::None;
+    }
+  }
+  const bool converged = status_.state == CalibrationState::Converged;
+  status_.progress = converged ? 1.0 : std::min(progress, 0.99);
+  status_.instruction = next_instruction();
+}
+
+const char* CalibrationManager::next_instruction() const {
+  if (status_.mode != CalibrationMode::Calibrate) return "";
+  switch (status_.reason) {
+    case CalibrationReason::NotAligned: return "Wait: INS alignment not finished";
+    case CalibrationReason::NoGnss: return "Wait: no GNSS fix (keep the antenna above water)";
+    case CalibrationReason::GnssReacquiring: return "Wait: GNSS just returned, letting it settle";
+    case CalibrationReason::NoBottomLock: return "Wait: DVL has no bottom lock (check altitude)";
+    default: break;
+  }
+  if (status_.state == CalibrationState::Converged) return "Converged: review old vs new and accept";
+  const ManoeuvreProgress& m = status_.manoeuvre;
+  if (m.speed_mps < kMovingSpeedMps) return "Get under way at about 3 kn";
+  if (m.starboard_turned_rad < kTwoPi) return "Complete a full starboard loop";
+  if (m.port_turned_rad < kTwoPi) return "Complete a full port loop";
+  if (m.straight_legs < 2) return "Hold a straight leg for at least 30 s";
+  if (m.max_speed_mps - m.min_speed_mps < 0.3) return "Change speed by at least 0.5 kn on a straight leg";
+  switch (status_.weakest) {
+    case kAlpha: return "Keep turning both ways (roll misalignment needs sideslip and heave)";
+    case kBeta: return "Keep going: pitch misalignment needs more straight running";
+    case kGamma: return "Keep turning: heading misalignment needs more turns";
+    default: return "Vary speed on straight legs (scale factor)";
+  }
+}
+
+}  // namespace nav

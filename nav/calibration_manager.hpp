@@ -1,0 +1,143 @@
+// DVL calibration manager: navigate mode (stored calibration held as consider states with its
+// small uncertainty) and calibrate mode (states restarted with the prior uncertainty and
+// estimated online). Publishes, for the operator's wizard: state with reason, per-parameter
+// estimate / sigma / information gained / spread over the stability window / verdict with
+// hysteresis, manoeuvre progress and coverage, and the next instruction to the pilot.
+// Accept folds the (selected) estimates into the stored calibration; reject restores it.
+// The stored calibration is never lost: it changes only in accept() and set_stored().
+#pragma once
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "nav/config.hpp"
+#include "nav/solution.hpp"
+#include "nav/time.hpp"
+
+namespace nav {
+
+class EskfCore;
+
+enum class CalibrationMode : std::uint8_t { Navigate, Calibrate };
+enum class CalibrationState : std::uint8_t { Idle, WaitingForPreconditions, Collecting, Converged };
+enum class CalibrationReason : std::uint8_t {
+  None,
+  NotAligned,            ///< INS not in fine alignment yet
+  NoGnss,                ///< no accepted GNSS position within aiding_gap_s
+  GnssReacquiring,       ///< GNSS just returned after a gap: distrusted for a while
+  NoBottomLock,          ///< no valid DVL velocity within aiding_gap_s
+  SigmaAboveThreshold,   ///< a required parameter's sigma is still above its threshold
+  NotStable,             ///< sigma fine but the estimate still moves more than the band
+  WindowNotFilled,       ///< not yet a full stability window of data
+  OutOfBounds,           ///< an estimate outside the sanity bounds
+};
+const char* to_string(CalibrationMode m);
+const char* to_string(CalibrationState s);
+const char* to_string(CalibrationReason r);
+
+enum class ParameterVerdict : std::uint8_t { Poor, Improving, Good, InsufficientExcitation };
+const char* to_string(ParameterVerdict v);
+
+/// Indices into the four calibration parameters.
+enum CalParam : int { kAlpha = 0, kBeta = 1, kGamma = 2, kScale = 3 };
+const char* cal_param_name(int i);
+
+struct ParameterStatus {
+  double estimate = 0.0;       ///< rad for angles, - for the scale factor
+  double sigma = 0.0;
+  double prior_sigma = 0.0;
+  double threshold = 0.0;      ///< sigma needed for convergence
+  double information_ratio = 1.0;  ///< prior sigma / current sigma
+  double spread = 0.0;         ///< max - min of the estimate over the stability window
+  bool required = true;        ///< part of the convergence decision
+  ParameterVerdict verdict = ParameterVerdict::Poor;
+};
+
+struct ManoeuvreProgress {
+  double elapsed_s = 0.0;      ///< since start_calibration (collecting and paused)
+  double collecting_s = 0.0;   ///< time with preconditions met
+  double distance_m = 0.0;
+  double speed_mps = 0.0;
+  double heading_turned_rad = 0.0;   ///< signed, unwrapped (positive = starboard)
+  double port_turned_rad = 0.0;
+  double starboard_turned_rad = 0.0;
+  double loops = 0.0;                ///< total turned / 360 deg
+  int straight_legs = 0;             ///< straight segments >= 30 s
+  double min_speed_mps = 0.0, max_speed_mps = 0.0;  ///< while collecting
+  int gaps = 0;                      ///< pauses for lost aiding
+};
+
+struct CalibrationStatus {
+  CalibrationMode mode = CalibrationMode::Navigate;
+  CalibrationState state = CalibrationState::Idle;
+  CalibrationReason reason = CalibrationReason::None;
+  bool paused = false;
+  Time started;
+  double convergence_time_s = -1.0;  ///< since start, when first converged (-1: never)
+  double progress = 0.0;             ///< information gathered, 0..1; 1 only when converged
+  std::array<ParameterStatus, 4> params{};
+  int weakest = kAlpha;              ///< parameter with the least information gained
+  ManoeuvreProgress manoeuvre;
+  const char* instruction = "";
+  DvlCalibration stored;
+  DvlCalibration estimate;
+  std::uint32_t generation = 0;      ///< bumps on every accept/reject/start (for persistence)
+};
+
+struct AcceptResult {
+  bool ok = false;
+  const char* reason = "";
+  DvlCalibration old_calibration;
+  DvlCalibration new_calibration;
+};
+
+class CalibrationManager {
+ public:
+  CalibrationManager(const CalibrationConfig& cfg, EskfCore& eskf, const DvlCalibration& stored);
+
+  /// Restart the DVL states from the stored values with the prior uncertainty; estimate online.
+  void start_calibration(Time t);
+  /// Fold the estimates selected by `which` (alpha, beta, gamma, k) into the stored calibration
+  /// and return to navigate mode. Refused (with reason) unless every selected parameter is
+  /// converged and inside the sanity bounds, or `force` is set.
+  AcceptResult accept(std::array<bool, 4> which = {true, true, true, true}, bool force = false);
+  /// Abandon the calibration: the stored calibration is restored into the filter.
+  void reject();
+  /// Replace the stored calibration (e.g. loaded from disk at boot); applied in navigate mode.
+  void set_stored(const DvlCalibration& cal);
+  const DvlCalibration& stored() const { return stored_; }
+
+  /// Called by the Navigator after every IMU step and every measurement.
+  void on_step(const Solution& sol);
+  void on_measurement(MeasurementKind kind, UpdateStatus status, Time t);
+
+  const CalibrationStatus& status() const { return status_; }
+  CalibrationMode mode() const { return status_.mode; }
+
+ private:
+  void evaluate(const Solution& sol);
+  void update_preconditions(const Solution& sol);
+  void apply_to_filter(const DvlCalibration& cal, bool estimated);
+  const char* next_instruction() const;
+
+  CalibrationConfig cfg_;
+  EskfCore& eskf_;
+  DvlCalibration stored_;
+  CalibrationStatus status_;
+  // Stability window: 1 Hz samples of the four estimates, fixed ring allocated once.
+  std::vector<std::array<double, 4>> window_;
+  std::size_t window_head_ = 0, window_size_ = 0;
+  Time last_eval_;
+  Time last_step_;
+  bool have_last_step_ = false;
+  double last_yaw_rad_ = 0.0;
+  double straight_s_ = 0.0;
+  bool in_straight_ = false;
+  Time last_gnss_;
+  Time last_dvl_;
+  Time gnss_gap_end_;
+  bool seen_gnss_ = false, seen_dvl_ = false, gnss_gap_ = false;
+  std::array<ParameterVerdict, 4> verdict_{};
+};
+
+}  // namespace nav

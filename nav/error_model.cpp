@@ -1,0 +1,126 @@
+#include "nav/error_model.hpp"
+
+namespace nav {
+
+namespace {
+double decay(double tau_s) { return tau_s > 0 ? -1.0 / tau_s : 0.0; }
+}  // namespace
+
+ErrorModelBlocks error_model_blocks(const ErrorModelPoint& p, const ErrorModelTaus& taus) {
+  const Earth& earth = Earth::wgs84();
+  const double lat = p.position.lat_rad, h = p.position.h_m;
+  const Radii rad = earth.radii(lat);
+  const double rm = rad.meridian_m + h, rn = rad.prime_vertical_m + h;
+  const double tl = std::tan(lat), sl = std::sin(lat), cl = std::cos(lat);
+  const double W = earth.omega_ie_radps();
+  const Vec3& v = p.v_n_mps;
+  const double vn = v.x(), ve = v.y(), vd = v.z();
+
+  const Vec3 w_ie = earth.omega_ie_n(lat);
+  const Vec3 w_en = earth.omega_en_n(lat, h, v);
+  const Vec3 w_in = w_ie + w_en;
+
+  // d(w_ie)/d(dr): only through latitude, dL = dr_N / rm.
+  Mat3 Mie = Mat3::Zero();
+  Mie(0, 0) = -W * sl / rm;
+  Mie(2, 0) = -W * cl / rm;
+  // d(w_en)/d(dr): latitude (dr_N) and height (dh = -dr_D); radii's own latitude
+  // dependence is neglected (relative size e^2 * v/R, below 1e-12 1/s).
+  Mat3 Men_r = Mat3::Zero();
+  Men_r(0, 2) = ve / (rn * rn);
+  Men_r(1, 2) = -vn / (rm * rm);
+  Men_r(2, 0) = -ve / (rn * cl * cl * rm);
+  Men_r(2, 2) = -ve * tl / (rn * rn);
+  // d(w_en)/d(dv)
+  Mat3 Men_v = Mat3::Zero();
+  Men_v(0, 1) = 1.0 / rn;
+  Men_v(1, 0) = -1.0 / rm;
+  Men_v(2, 1) = -tl / rn;
+
+  ErrorModelBlocks b;
+  // Position: d/dt of dr in metres (exact linearization of lat/lon/h kinematics).
+  b.rr.setZero();
+  b.rr(0, 0) = -vd / rm;
+  b.rr(0, 2) = vn / rm;
+  b.rr(1, 0) = ve * tl / rm;
+  b.rr(1, 1) = -(vd / rn + vn * tl / rm);
+  b.rr(1, 2) = ve / rn;
+  b.rv.setIdentity();
+  // Velocity: dv' = -[f x] phi - C dba - [(2w_ie + w_en) x] dv + [v x](2 dw_ie + dw_en) + dg
+  Mat3 G = Mat3::Zero();
+  G(2, 2) = -earth.gravity_height_gradient(lat, h);  // dg_D/d(dr_D) = -dg_D/dh (> 0)
+  b.vr = skew(v) * (2.0 * Mie + Men_r) + G;
+  b.vv = -skew(2.0 * w_ie + w_en) + skew(v) * Men_v;
+  b.vphi = -skew(p.f_n_mps2);
+  b.vba = -p.C_n_b;
+  // Attitude: phi' = -w_in x phi - C dbg - dw_in
+  b.phir = -(Mie + Men_r);
+  b.phiv = -Men_v;
+  b.phiphi = -skew(w_in);
+  b.phibg = -p.C_n_b;
+  b.bg_decay = decay(taus.gyro_bias_tau_s);
+  b.ba_decay = decay(taus.accel_bias_tau_s);
+  b.gnss_decay = decay(taus.gnss_bias_tau_s);
+  return b;
+}
+
+StateMat error_model_F(const ErrorModelPoint& p, const ErrorModelTaus& taus) {
+  using namespace sx;
+  const ErrorModelBlocks b = error_model_blocks(p, taus);
+  StateMat F = StateMat::Zero();
+  F.block<3, 3>(kPos, kPos) = b.rr;
+  F.block<3, 3>(kPos, kVel) = b.rv;
+  F.block<3, 3>(kVel, kPos) = b.vr;
+  F.block<3, 3>(kVel, kVel) = b.vv;
+  F.block<3, 3>(kVel, kAtt) = b.vphi;
+  F.block<3, 3>(kVel, kAccelBias) = b.vba;
+  F.block<3, 3>(kAtt, kPos) = b.phir;
+  F.block<3, 3>(kAtt, kVel) = b.phiv;
+  F.block<3, 3>(kAtt, kAtt) = b.phiphi;
+  F.block<3, 3>(kAtt, kGyroBias) = b.phibg;
+  F.block<3, 3>(kGyroBias, kGyroBias) = b.bg_decay * Mat3::Identity();
+  F.block<3, 3>(kAccelBias, kAccelBias) = b.ba_decay * Mat3::Identity();
+  F.block<3, 3>(kGnssBias, kGnssBias) = b.gnss_decay * Mat3::Identity();
+  return F;
+}
+
+void multiply_F(const ErrorModelBlocks& b, const StateMat& M, StateMat& out) {
+  using namespace sx;
+  constexpr int N = kN;
+  // Rows of out are sums of 3x3 blocks of F times 3-row slabs of M.
+  out.block<3, N>(kPos, 0).noalias() = b.rr * M.block<3, N>(kPos, 0) + M.block<3, N>(kVel, 0);
+  out.block<3, N>(kVel, 0).noalias() = b.vr * M.block<3, N>(kPos, 0);
+  out.block<3, N>(kVel, 0).noalias() += b.vv * M.block<3, N>(kVel, 0);
+  out.block<3, N>(kVel, 0).noalias() += b.vphi * M.block<3, N>(kAtt, 0);
+  out.block<3, N>(kVel, 0).noalias() += b.vba * M.block<3, N>(kAccelBias, 0);
+  out.block<3, N>(kAtt, 0).noalias() = b.phir * M.block<3, N>(kPos, 0);
+  out.block<3, N>(kAtt, 0).noalias() += b.phiv * M.block<3, N>(kVel, 0);
+  out.block<3, N>(kAtt, 0).noalias() += b.phiphi * M.block<3, N>(kAtt, 0);
+  out.block<3, N>(kAtt, 0).noalias() += b.phibg * M.block<3, N>(kGyroBias, 0);
+  out.block<3, N>(kGyroBias, 0) = b.bg_decay * M.block<3, N>(kGyroBias, 0);
+  out.block<3, N>(kAccelBias, 0) = b.ba_decay * M.block<3, N>(kAccelBias, 0);
+  out.block<4, N>(kDvlMis, 0).setZero();
+  out.block<3, N>(kGnssBias, 0) = b.gnss_decay * M.block<3, N>(kGnssBias, 0);
+}
+
+StateVec process_noise_density(const ImuNoise& imu, const GnssSpec& gnss, double mis_radps,
+                               double scale_per_s) {
+  using namespace sx;
+  auto gm = [](double sigma, double tau) { return tau > 0 ? 2.0 * sigma * sigma / tau : 0.0; };
+  StateVec q = StateVec::Zero();
+  // White sensor noise enters through -C_n_b w; C q I C^T = q I, so the densities stay diagonal.
+  q.segment<3>(kVel).setConstant(imu.accel_vrw_mps_per_sqrt_s * imu.accel_vrw_mps_per_sqrt_s);
+  q.segment<3>(kAtt).setConstant(imu.gyro_arw_rad_per_sqrt_s * imu.gyro_arw_rad_per_sqrt_s);
+  // Bias: first-order Gauss-Markov (2 sigma^2 / tau) plus rate random walk, in one state.
+  q.segment<3>(kGyroBias).setConstant(gm(imu.gyro_bias_instability_radps, imu.gyro_bias_tau_s) +
+                                      imu.gyro_rrw_radps_per_sqrt_s * imu.gyro_rrw_radps_per_sqrt_s);
+  q.segment<3>(kAccelBias).setConstant(gm(imu.accel_bias_instability_mps2, imu.accel_bias_tau_s) +
+                                       imu.accel_rrw_mps2_per_sqrt_s * imu.accel_rrw_mps2_per_sqrt_s);
+  q.segment<3>(kDvlMis).setConstant(mis_radps * mis_radps);
+  q(kDvlScale) = scale_per_s * scale_per_s;
+  q.segment<2>(kGnssBias).setConstant(gm(gnss.bias_sigma_horizontal_m, gnss.bias_tau_s));
+  q(kGnssBias + 2) = gm(gnss.bias_sigma_vertical_m, gnss.bias_tau_s);
+  return q;
+}
+
+}  // namespace nav

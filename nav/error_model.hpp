@@ -1,0 +1,43 @@
+// Continuous-time INS error model F (Groves 2013 sec. 14.2.4, local-navigation-frame form,
+// re-derived for our sign convention in docs/navigation.md) and its process noise.
+#pragma once
+#include "nav/config.hpp"
+#include "nav/earth.hpp"
+#include "nav/state_index.hpp"
+#include "nav/strapdown.hpp"
+
+namespace nav {
+
+struct ErrorModelPoint {
+  Geodetic position;
+  Vec3 v_n_mps;
+  Mat3 C_n_b;
+  Vec3 f_n_mps2;   ///< specific force in NED (bias corrected)
+};
+
+/// Everything F needs that does not change within one IMU step, so the 100 Hz path builds it
+/// once; tau = correlation times of the Gauss-Markov states.
+struct ErrorModelTaus {
+  double gyro_bias_tau_s;
+  double accel_bias_tau_s;
+  double gnss_bias_tau_s;
+};
+
+/// Dense F (22x22), for tests and documentation. The filter uses the block form below.
+StateMat error_model_F(const ErrorModelPoint& p, const ErrorModelTaus& taus);
+
+/// The non-zero 3x3 blocks of F (the rest is zero or the diagonal -1/tau terms).
+struct ErrorModelBlocks {
+  Mat3 rr, rv, vr, vv, vphi, vba, phir, phiv, phiphi, phibg;
+  double bg_decay, ba_decay, gnss_decay;  ///< -1/tau (0 when tau <= 0, i.e. random constant)
+};
+ErrorModelBlocks error_model_blocks(const ErrorModelPoint& p, const ErrorModelTaus& taus);
+
+/// out = F * M for any 22-column-compatible M, using F's sparsity (~5x fewer operations).
+void multiply_F(const ErrorModelBlocks& b, const StateMat& M, StateMat& out);
+
+/// Diagonal of the continuous process noise spectral density Q_c (units^2 / s).
+StateVec process_noise_density(const ImuNoise& imu, const GnssSpec& gnss, double mis_radps,
+                               double scale_per_s);
+
+}  // namespace nav

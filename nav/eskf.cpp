@@ -1,0 +1,262 @@
+#include "nav/eskf.hpp"
+
+#include <Eigen/Cholesky>
+
+#include "nav/chi_square.hpp"
+
+namespace nav {
+
+using namespace sx;
+
+namespace {
+constexpr double kMaxRateRadps = 10.0;      // beyond any FOG IMU's range (~8.7 rad/s)
+constexpr double kMaxSpecificForceMps2 = 300.0;
+constexpr double kMaxImuInterval_s = 1.0;
+constexpr double kDisabledStateVariance = 1e-6;
+
+bool finite(const Vec3& v) { return v.allFinite(); }
+}  // namespace
+
+EskfCore::EskfCore(const NavigatorConfig& cfg) : cfg_(cfg) {
+  P_.setZero();
+  Phi_.setIdentity();
+  qc_ = process_noise_density(cfg.imu, cfg.gnss, cfg.dvl_misalignment_process_radps, cfg.dvl_scale_process_per_s);
+  taus_ = ErrorModelTaus{cfg.imu.gyro_bias_tau_s, cfg.imu.accel_bias_tau_s, cfg.gnss.bias_tau_s};
+  gnss_bias_estimated_ = cfg.gnss.bias_sigma_horizontal_m > 0 || cfg.gnss.bias_sigma_vertical_m > 0;
+  mask_.setOnes();
+  if (!gnss_bias_estimated_) mask_.segment<3>(kGnssBias).setZero();
+  for (int dof = 1; dof <= 3; ++dof) gates_[static_cast<std::size_t>(dof)] = chi_square_quantile(dof, cfg.gate_probability);
+  history_.resize(std::max<std::size_t>(cfg.history_capacity, 8));
+  set_calibration(DvlCalibration{});
+  set_calibration_estimated(false);
+}
+
+void EskfCore::reset(const NavState& s, const Vec3& sp, const Vec3& sv, const Vec3& sa, const Vec3& bg,
+                     const Vec3& ba) {
+  const Eigen::Matrix4d cal_block = P_.block<4, 4>(kDvlMis, kDvlMis);
+  ins_.reset(s);
+  current_.nav = ins_.state();
+  current_.gyro_raw_radps.setZero();
+  current_.gyro_bias_radps = bg;
+  current_.accel_bias_mps2 = ba;
+  current_.gnss_bias_ned_m.setZero();
+  P_.setZero();
+  P_.diagonal().segment<3>(kPos) = sp.cwiseAbs2();
+  P_.diagonal().segment<3>(kVel) = sv.cwiseAbs2();
+  P_.diagonal().segment<3>(kAtt) = sa.cwiseAbs2();
+  P_.diagonal().segment<3>(kGyroBias).setConstant(std::pow(cfg_.imu.gyro_bias_initial_sigma_radps, 2));
+  P_.diagonal().segment<3>(kAccelBias).setConstant(std::pow(cfg_.imu.accel_bias_initial_sigma_mps2, 2));
+  P_.block<4, 4>(kDvlMis, kDvlMis) = cal_block;
+  if (gnss_bias_estimated_) {
+    P_.diagonal().segment<2>(kGnssBias).setConstant(std::pow(cfg_.gnss.bias_sigma_horizontal_m, 2));
+    P_(kGnssBias + 2, kGnssBias + 2) = std::max(std::pow(cfg_.gnss.bias_sigma_vertical_m, 2), kDisabledStateVariance);
+  } else {
+    P_.diagonal().segment<3>(kGnssBias).setConstant(kDisabledStateVariance);
+  }
+  Phi_.setIdentity();
+  phi_dt_s_ = 0.0;
+  history_size_ = 0;
+  history_head_ = 0;
+  push_history();
+  initialised_ = true;
+}
+
+StepStatus EskfCore::propagate(const ImuSample& s) {
+  if (!finite(s.dtheta_b_rad) || !finite(s.dvel_b_mps) || !std::isfinite(s.dt_s)) return StepStatus::RejectedInvalid;
+  if (!(s.dt_s > 0.0 && s.dt_s <= kMaxImuInterval_s)) return StepStatus::RejectedInvalid;
+  if (s.dtheta_b_rad.norm() > kMaxRateRadps * s.dt_s || s.dvel_b_mps.norm() > kMaxSpecificForceMps2 * s.dt_s)
+    return StepStatus::RejectedInvalid;
+  if (initialised_ && s.t <= current_.nav.t) return StepStatus::RejectedTimeOrder;
+
+  const double dt = s.dt_s;
+  const NavState before = ins_.state();
+  Increments inc;
+  inc.dt_s = dt;
+  inc.dtheta_b_rad = s.dtheta_b_rad - current_.gyro_bias_radps * dt;
+  inc.dvel_b_mps = s.dvel_b_mps - current_.accel_bias_mps2 * dt;
+  ins_.step(s.t, inc);
+  const NavState& after = ins_.state();
+  if (!finite(after.v_n_mps) || !after.q_n_b.coeffs().allFinite() || !std::isfinite(after.position.lat_rad) ||
+      !std::isfinite(after.position.lon_rad) || !std::isfinite(after.position.h_m)) {
+    ins_.mutable_state() = before;
+    return StepStatus::RejectedNumerical;
+  }
+  current_.nav = after;
+  current_.gyro_raw_radps = s.dtheta_b_rad / dt;
+  last_f_b_ = inc.dvel_b_mps / dt;
+  last_dt_s_ = dt;
+
+  // The estimated Gauss-Markov states decay toward zero between updates.
+  if (taus_.gyro_bias_tau_s > 0) current_.gyro_bias_radps *= std::exp(-dt / taus_.gyro_bias_tau_s);
+  if (taus_.accel_bias_tau_s > 0) current_.accel_bias_mps2 *= std::exp(-dt / taus_.accel_bias_tau_s);
+  if (gnss_bias_estimated_ && taus_.gnss_bias_tau_s > 0) current_.gnss_bias_ned_m *= std::exp(-dt / taus_.gnss_bias_tau_s);
+
+  const ErrorModelPoint point{after.position, after.v_n_mps, after.q_n_b.toRotationMatrix(), ins_.specific_force_n_mps2()};
+  const ErrorModelBlocks blocks = error_model_blocks(point, taus_);
+  multiply_F(blocks, Phi_, scratch_);
+  Phi_.noalias() += dt * scratch_;
+  phi_dt_s_ += dt;
+  if (phi_dt_s_ >= cfg_.covariance_interval_s) flush_covariance();
+  push_history();
+  return StepStatus::Ok;
+}
+
+void EskfCore::flush_covariance() {
+  if (phi_dt_s_ <= 0.0) return;
+  // Trapezoidal Qd = (Phi Qc Phi^T + Qc) T / 2, folded in: P = Phi (P + Qc T/2) Phi^T + Qc T/2.
+  const StateVec half_q = 0.5 * phi_dt_s_ * qc_;
+  P_.diagonal() += half_q;
+  scratch_.noalias() = Phi_ * P_;
+  P_.noalias() = scratch_ * Phi_.transpose();
+  P_.diagonal() += half_q;
+  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  Phi_.setIdentity();
+  phi_dt_s_ = 0.0;
+}
+
+void EskfCore::push_history() {
+  history_[history_head_] = HistoryEntry{current_.nav, current_.gyro_raw_radps};
+  history_head_ = (history_head_ + 1) % history_.size();
+  history_size_ = std::min(history_size_ + 1, history_.size());
+}
+
+const Nominal* EskfCore::nominal_at(Time t, UpdateStatus& status) {
+  status = UpdateStatus::Accepted;
+  if (!initialised_) {
+    status = UpdateStatus::RejectedNotReady;
+    return nullptr;
+  }
+  const double ahead_s = seconds_between(current_.nav.t, t);
+  if (ahead_s > 1.0001 * last_dt_s_) {
+    status = UpdateStatus::RejectedFuture;
+    return nullptr;
+  }
+  if (ahead_s >= -0.5 * last_dt_s_) return &current_;
+  if (-ahead_s > cfg_.max_latency_s) {
+    status = UpdateStatus::RejectedTooLate;
+    return nullptr;
+  }
+  // Walk back from the newest entry to the one nearest t.
+  std::size_t best = history_.size();
+  double best_err = 1e300;
+  for (std::size_t i = 0; i < history_size_; ++i) {
+    const std::size_t idx = (history_head_ + history_.size() - 1 - i) % history_.size();
+    const double err = std::fabs(seconds_between(history_[idx].nav.t, t));
+    if (err < best_err) {
+      best_err = err;
+      best = idx;
+    } else if (err > best_err) {
+      break;  // entries are in time order: we passed the nearest one
+    }
+  }
+  if (best == history_.size() || best_err > last_dt_s_) {
+    status = UpdateStatus::RejectedTooLate;
+    return nullptr;
+  }
+  at_time_ = current_;
+  at_time_.nav = history_[best].nav;
+  at_time_.gyro_raw_radps = history_[best].gyro_raw_radps;
+  return &at_time_;
+}
+
+template <int M>
+UpdateResult EskfCore::update(const Linearized<M>& m, Time t_valid) {
+  (void)t_valid;
+  UpdateResult r;
+  r.dof = M;
+  r.gate = gates_[M];
+  if (!m.y.allFinite() || !m.H.allFinite() || !m.R.allFinite()) {
+    r.status = UpdateStatus::RejectedInvalid;
+    return r;
+  }
+  flush_covariance();
+  const Eigen::Matrix<double, kN, M> PHt = P_ * m.H.transpose();
+  const Eigen::Matrix<double, M, M> S = m.H * PHt + m.R;
+  const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
+  if (llt.info() != Eigen::Success) {
+    r.status = UpdateStatus::RejectedNumerical;
+    return r;
+  }
+  r.nis = m.y.dot(llt.solve(m.y));
+  if (!std::isfinite(r.nis)) {
+    r.status = UpdateStatus::RejectedNumerical;
+    return r;
+  }
+  if (r.nis > r.gate) {
+    r.status = UpdateStatus::RejectedGate;
+    return r;
+  }
+  Eigen::Matrix<double, kN, M> K = llt.solve(PHt.transpose()).transpose();
+  K = (mask_.asDiagonal() * K).eval();  // consider states get no correction (Schmidt-Kalman)
+  const StateVec dx = K * m.y;
+  // Joseph form: P = (I - K H) P (I - K H)^T + K R K^T, valid for any K (hence for the masked one).
+  P_backup_ = P_;
+  StateMat IKH = StateMat::Identity();
+  IKH.noalias() -= K * m.H;
+  scratch_.noalias() = IKH * P_;
+  P_.noalias() = scratch_ * IKH.transpose();
+  P_.noalias() += K * m.R * K.transpose();
+  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  if (!dx.allFinite() || !P_.allFinite() || (P_.diagonal().array() <= 0.0).any()) {
+    P_ = P_backup_;
+    ++numerical_resets_;
+    r.status = UpdateStatus::RejectedNumerical;
+    return r;
+  }
+  inject(dx);
+  r.status = UpdateStatus::Accepted;
+  return r;
+}
+
+template UpdateResult EskfCore::update<1>(const Linearized<1>&, Time);
+template UpdateResult EskfCore::update<2>(const Linearized<2>&, Time);
+template UpdateResult EskfCore::update<3>(const Linearized<3>&, Time);
+
+void EskfCore::inject(const StateVec& dx) {
+  const Earth& earth = Earth::wgs84();
+  const Vec3 dr = dx.segment<3>(kPos), dv = dx.segment<3>(kVel);
+  const Quat dq = quat_from_rotvec(dx.segment<3>(kAtt));
+  auto correct = [&](NavState& s) {
+    s.position = earth.displace(s.position, dr);
+    s.v_n_mps += dv;
+    s.q_n_b = (dq * s.q_n_b).normalized();
+  };
+  correct(current_.nav);
+  ins_.mutable_state() = current_.nav;
+  current_.gyro_bias_radps += dx.segment<3>(kGyroBias);
+  current_.accel_bias_mps2 += dx.segment<3>(kAccelBias);
+  current_.dvl_misalignment_rad += dx.segment<3>(kDvlMis);
+  current_.dvl_scale_factor += dx(kDvlScale);
+  current_.gnss_bias_ned_m += dx.segment<3>(kGnssBias);
+  // Keep the stored states of the latency window consistent with the corrected present.
+  const std::size_t window = std::min<std::size_t>(
+      history_size_, static_cast<std::size_t>(cfg_.max_latency_s / std::max(last_dt_s_, 1e-4)) + 2);
+  for (std::size_t i = 0; i < window; ++i) {
+    correct(history_[(history_head_ + history_.size() - 1 - i) % history_.size()].nav);
+  }
+}
+
+void EskfCore::set_calibration(const DvlCalibration& cal) {
+  current_.dvl_misalignment_rad = cal.misalignment_rad;
+  current_.dvl_scale_factor = cal.scale_factor;
+  P_.block<4, kN>(kDvlMis, 0).setZero();
+  P_.block<kN, 4>(0, kDvlMis).setZero();
+  P_.diagonal().segment<3>(kDvlMis) = cal.sigma_misalignment_rad.cwiseAbs2().cwiseMax(1e-14);
+  P_(kDvlScale, kDvlScale) = std::max(cal.sigma_scale_factor * cal.sigma_scale_factor, 1e-14);
+}
+
+DvlCalibration EskfCore::calibration() const {
+  DvlCalibration c;
+  c.misalignment_rad = current_.dvl_misalignment_rad;
+  c.scale_factor = current_.dvl_scale_factor;
+  c.sigma_misalignment_rad = P_.diagonal().segment<3>(kDvlMis).cwiseSqrt();
+  c.sigma_scale_factor = std::sqrt(P_(kDvlScale, kDvlScale));
+  return c;
+}
+
+void EskfCore::set_calibration_estimated(bool estimated) {
+  calibration_estimated_ = estimated;
+  mask_.segment<4>(kDvlMis).setConstant(estimated ? 1.0 : 0.0);
+}
+
+}  // namespace nav

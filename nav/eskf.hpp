@@ -1,0 +1,94 @@
+// Closed-loop error-state Kalman filter around the strapdown mechanization (Groves 2013
+// ch. 14.1-14.2): the whole-value estimate lives in the mechanization and the bias /
+// calibration estimates; the filter keeps only the error covariance P. After every accepted
+// update the error estimate is fed back into the whole values and reset to zero.
+//
+// Cost control: F is applied block-sparsely and accumulated into a transition matrix Phi over
+// covariance_interval_s; P = Phi P Phi^T + Qd is then formed once per interval and before
+// every update.
+//
+// Latency: every IMU step stores the nominal state in a fixed ring; a measurement stamped in
+// the past is predicted from the stored state nearest its time of validity (within one IMU
+// interval) and its correction is applied to the current state and to the stored states
+// after it. The error state is treated as constant over the delay (<= 0.5 s), which is
+// exact to first order in F * delay (see docs/navigation.md).
+#pragma once
+#include <array>
+#include <vector>
+
+#include "nav/config.hpp"
+#include "nav/error_model.hpp"
+#include "nav/measurement_models.hpp"
+#include "nav/solution.hpp"
+#include "nav/strapdown.hpp"
+
+namespace nav {
+
+class EskfCore {
+ public:
+  explicit EskfCore(const NavigatorConfig& cfg);
+
+  /// Whole-value reset (alignment result or known start) with a diagonal P.
+  void reset(const NavState& s, const Vec3& sigma_pos_ned_m, const Vec3& sigma_vel_ned_mps,
+             const Vec3& sigma_att_rad, const Vec3& gyro_bias_radps, const Vec3& accel_bias_mps2);
+  bool initialised() const { return initialised_; }
+
+  StepStatus propagate(const ImuSample& s);
+
+  /// The nominal state at time t from the history (nullptr: too old / in the future).
+  /// `status` is set to the reason when nullptr.
+  const Nominal* nominal_at(Time t, UpdateStatus& status);
+  const Nominal& nominal() const { return current_; }
+
+  /// Generic, numerically careful update: chi-square gate, Joseph form, feedback and reset.
+  template <int M>
+  UpdateResult update(const Linearized<M>& m, Time t_valid);
+
+  // Calibration-state control (used by the CalibrationManager).
+  void set_calibration(const DvlCalibration& cal);  ///< value and diagonal P; cross terms zeroed
+  DvlCalibration calibration() const;               ///< estimate and 1-sigma
+  /// Estimated (true) or held as Schmidt "consider" states (false): their uncertainty still
+  /// enters S, but no update changes them.
+  void set_calibration_estimated(bool estimated);
+  bool calibration_estimated() const { return calibration_estimated_; }
+
+  const StateMat& P() const { return P_; }  ///< flushed to the latest step
+  void flush_covariance();
+  double gate(int dof) const { return gates_[static_cast<std::size_t>(dof)]; }
+  double last_dt_s() const { return last_dt_s_; }
+  Vec3 angular_rate_b_radps() const { return current_.gyro_raw_radps - current_.gyro_bias_radps; }
+  Vec3 specific_force_b_mps2() const { return last_f_b_; }
+  std::uint64_t numerical_resets() const { return numerical_resets_; }
+
+ private:
+  struct HistoryEntry {
+    NavState nav;
+    Vec3 gyro_raw_radps;
+  };
+  void push_history();
+  void inject(const StateVec& dx);
+
+  NavigatorConfig cfg_;
+  Strapdown ins_;
+  Nominal current_;
+  Nominal at_time_;  ///< scratch for nominal_at()
+  StateMat P_;
+  StateMat Phi_;
+  StateMat scratch_;
+  StateMat P_backup_;
+  double phi_dt_s_ = 0.0;
+  StateVec qc_;
+  StateVec mask_;  ///< 1 = estimated, 0 = consider state
+  ErrorModelTaus taus_;
+  std::array<double, 4> gates_{};
+  std::vector<HistoryEntry> history_;  ///< fixed-capacity ring, allocated once
+  std::size_t history_head_ = 0, history_size_ = 0;
+  bool initialised_ = false;
+  bool calibration_estimated_ = false;
+  bool gnss_bias_estimated_ = false;
+  double last_dt_s_ = 0.01;
+  Vec3 last_f_b_ = Vec3::Zero();
+  std::uint64_t numerical_resets_ = 0;
+};
+
+}  // namespace nav

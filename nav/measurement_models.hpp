@@ -1,0 +1,47 @@
+// Measurement models: pure functions of the nominal state and one measurement, returning the
+// innovation y = z - h(x_est), its Jacobian H (y ~ H dx + noise, dx = true - estimate) and R.
+// Each H is checked against a numerical Jacobian in tests/nav/jacobian_test.cpp.
+#pragma once
+#include "nav/config.hpp"
+#include "nav/measurements.hpp"
+#include "nav/state_index.hpp"
+#include "nav/strapdown.hpp"
+
+namespace nav {
+
+/// The whole-value estimate a measurement is predicted from (at its time of validity).
+struct Nominal {
+  NavState nav;
+  Vec3 gyro_raw_radps = Vec3::Zero();  ///< measured w_ib_b of the interval (bias NOT removed)
+  Vec3 gyro_bias_radps = Vec3::Zero();
+  Vec3 accel_bias_mps2 = Vec3::Zero();
+  Vec3 dvl_misalignment_rad = Vec3::Zero();
+  double dvl_scale_factor = 0.0;
+  Vec3 gnss_bias_ned_m = Vec3::Zero();
+};
+
+template <int M>
+struct Linearized {
+  Eigen::Matrix<double, M, 1> y;
+  Eigen::Matrix<double, M, sx::kN> H;
+  Eigen::Matrix<double, M, M> R;
+};
+
+/// C_b_d = Rz(gamma) Ry(beta) Rx(alpha): DVL-frame vectors into the body frame.
+Mat3 dvl_to_body(const Vec3& misalignment_rad);
+/// w_nb_b = w_ib_b - C_b_n (w_ie_n + w_en_n), bias corrected.
+Vec3 body_rate_wrt_nav(const Nominal& x);
+
+Linearized<3> gnss_position_model(const Nominal& x, const GnssPosition& z, const GnssSpec& spec);
+Linearized<3> gnss_velocity_model(const Nominal& x, const GnssVelocity& z, const GnssSpec& spec);
+Linearized<2> gnss_velocity_horizontal_model(const Nominal& x, const GnssVelocity& z, const GnssSpec& spec);
+Linearized<1> gnss_heading_model(const Nominal& x, const GnssHeading& z, const GnssSpec& spec);
+/// (1+k) v_d = C_d_b (C_b_n v_n + w_nb_b x l_b)  (paper eq. 1 with the DVL lever arm).
+Linearized<3> dvl_model(const Nominal& x, const DvlVelocity& z, const DvlSpec& spec);
+Linearized<1> depth_model(const Nominal& x, const Depth& z, const DepthSpec& spec);
+/// Pseudo-measurement v_n = 0 with sigma (moored fine alignment).
+Linearized<3> zero_velocity_model(const Nominal& x, double sigma_mps);
+/// Pseudo-measurement: the IMU stays within sigma of a known point (moored fine alignment).
+Linearized<3> position_hold_model(const Nominal& x, const Geodetic& point, double sigma_m);
+
+}  // namespace nav

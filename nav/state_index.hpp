@@ -1,0 +1,26 @@
+// Error-state vector layout (see docs/navigation.md). Errors are true minus estimate:
+//   r_true = r_est (+) dr  with dr in metres North, East, Down
+//   v_true = v_est + dv (NED, m/s)
+//   C_n_b_true = exp([phi x]) C_n_b_est   (phi: NED-frame attitude error, rad)
+//   b_true = b_est + db; cal_true = cal_est + dcal; gnss_bias_true = gnss_bias_est + db_gnss
+#pragma once
+#include <Eigen/Core>
+
+namespace nav {
+
+namespace sx {
+constexpr int kPos = 0;        ///< dr N, E, D (m)
+constexpr int kVel = 3;        ///< dv N, E, D (m/s)
+constexpr int kAtt = 6;        ///< phi N, E, D (rad)
+constexpr int kGyroBias = 9;   ///< gyro bias x, y, z body (rad/s)
+constexpr int kAccelBias = 12; ///< accel bias x, y, z body (m/s^2)
+constexpr int kDvlMis = 15;    ///< DVL misalignment alpha, beta, gamma (rad)
+constexpr int kDvlScale = 18;  ///< DVL scale factor k (-)
+constexpr int kGnssBias = 19;  ///< time-correlated GNSS position error N, E, D (m)
+constexpr int kN = 22;
+}  // namespace sx
+
+using StateVec = Eigen::Matrix<double, sx::kN, 1>;
+using StateMat = Eigen::Matrix<double, sx::kN, sx::kN>;
+
+}  // namespace nav

@@ -1,0 +1,97 @@
+#include "nav/strapdown.hpp"
+
+namespace nav {
+
+void Strapdown::reset(const NavState& s) {
+  state_ = s;
+  state_.q_n_b.normalize();
+  has_prev_ = false;
+  f_n_.setZero();
+}
+
+namespace {
+
+struct NavRates {
+  Vec3 omega_ie_n, omega_en_n, g_n;
+};
+
+NavRates nav_rates(const Earth& earth, const Geodetic& p, const Vec3& v_n) {
+  return NavRates{earth.omega_ie_n(p.lat_rad), earth.omega_en_n(p.lat_rad, p.h_m, v_n),
+                  earth.gravity_n(p.lat_rad, p.h_m)};
+}
+
+/// Position after dt with constant velocity v_mid (height first, then latitude, then longitude,
+/// each with the mid-interval values of the previous ones: second-order accurate).
+Geodetic integrate_position(const Earth& earth, const Geodetic& p, const Vec3& v_mid, double dt) {
+  Geodetic q = p;
+  q.h_m = p.h_m - v_mid.z() * dt;
+  const double h_mid = 0.5 * (p.h_m + q.h_m);
+  const Radii r0 = earth.radii(p.lat_rad);
+  q.lat_rad = p.lat_rad + v_mid.x() / (r0.meridian_m + h_mid) * dt;
+  const double lat_mid = 0.5 * (p.lat_rad + q.lat_rad);
+  const Radii rm = earth.radii(lat_mid);
+  q.lon_rad = wrap_pi(p.lon_rad + v_mid.y() / ((rm.prime_vertical_m + h_mid) * std::cos(lat_mid)) * dt);
+  return q;
+}
+
+}  // namespace
+
+void Strapdown::step(Time t, const Increments& inc) {
+  const Earth& earth = Earth::wgs84();
+  const double dt = inc.dt_s;
+  const Vec3& dth = inc.dtheta_b_rad;
+  const Vec3& dv = inc.dvel_b_mps;
+
+  // Two-sample coning and sculling corrections, previous-interval form (Savage 1998,
+  // "Strapdown inertial navigation integration algorithm design", parts 1-2; Groves 2013 eq. 5.97):
+  // rotation vector phi = dth + 1/12 dth_prev x dth;
+  // velocity dv_b = dv + 1/2 dth x dv + 1/12 (dth_prev x dv + dv_prev x dth)
+  //                 + 1/6 dth x (dth x dv)   (third-order rotation term, exact for a constant
+  //                   rate: int_0^T exp(t [w x]) f dt; it removes a rectified vertical error
+  //                   of ~(w dt)^2 g dt / 6 per step under coning).
+  Vec3 phi_b = dth;
+  Vec3 dv_b = dv + 0.5 * dth.cross(dv) + dth.cross(dth.cross(dv)) / 6.0;
+  if (corrections_ && has_prev_) {
+    phi_b += prev_.dtheta_b_rad.cross(dth) / 12.0;
+    dv_b += (prev_.dtheta_b_rad.cross(dv) + prev_.dvel_b_mps.cross(dth)) / 12.0;
+  }
+  if (!corrections_) {
+    dv_b = dv;
+  }
+
+  const Geodetic p0 = state_.position;
+  const Vec3 v0 = state_.v_n_mps;
+  const Mat3 C0 = state_.q_n_b.toRotationMatrix();
+
+  // Predictor with start-of-interval rates, corrector with mid-interval rates.
+  NavRates r = nav_rates(earth, p0, v0);
+  Vec3 v1 = v0;
+  Vec3 dv_f_n = Vec3::Zero();
+  Vec3 zeta = Vec3::Zero();
+  for (int pass = 0; pass < 2; ++pass) {
+    zeta = (r.omega_ie_n + r.omega_en_n) * dt;  // rotation of n over the interval
+    dv_f_n = (Mat3::Identity() - 0.5 * skew(zeta)) * (C0 * dv_b);
+    const Vec3 v_mid_guess = pass == 0 ? v0 : 0.5 * (v0 + v1);
+    v1 = v0 + dv_f_n + (r.g_n - (2.0 * r.omega_ie_n + r.omega_en_n).cross(v_mid_guess)) * dt;
+    if (pass == 0) {
+      const Vec3 v_mid = 0.5 * (v0 + v1);
+      const Geodetic p_mid = integrate_position(earth, p0, v_mid, 0.5 * dt);
+      r = nav_rates(earth, p_mid, v_mid);
+    }
+  }
+  // Coriolis re-evaluated with the corrected mid velocity.
+  const Vec3 v_mid = 0.5 * (v0 + v1);
+  v1 = v0 + dv_f_n + (r.g_n - (2.0 * r.omega_ie_n + r.omega_en_n).cross(v_mid)) * dt;
+
+  state_.position = integrate_position(earth, p0, 0.5 * (v0 + v1), dt);
+  state_.v_n_mps = v1;
+  // C_n(k)_b(k) = C_n(k)_n(k-1) C_n(k-1)_b(k-1) C_b(k-1)_b(k)
+  state_.q_n_b = (quat_from_rotvec(-zeta) * state_.q_n_b * quat_from_rotvec(phi_b)).normalized();
+  state_.t = t;
+  f_n_ = dt > 0 ? Vec3(dv_f_n / dt) : Vec3::Zero();
+
+  prev_ = inc;
+  has_prev_ = true;
+}
+
+}  // namespace nav

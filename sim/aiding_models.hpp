@@ -1,0 +1,100 @@
+// Aiding-sensor models: DVL bottom track, GNSS position and Doppler velocity, pressure depth.
+// Each model turns a TruthState into the nav:: measurement type at the same time of validity.
+//   DVL    (1 + k) v_d = C_d_b (C_b_n v_n + w_nb_b x l_dvl_b) + n,  C_b_d = Rz(g) Ry(b) Rx(a)
+//          (paper eq. 1 with the lever arm), n white per axis, sigma = frac |v| + floor
+//   GNSS   antenna r + C_n_b l_gnss_b, error = first-order Gauss-Markov (optional) + white, NED m
+//   GNSS velocity  v_n + C_n_b (w_nb_b x l_gnss_b) + white
+//   depth  surface_height - (h - (C_n_b l_depth_b)_down) + white
+#pragma once
+#include <utility>
+#include <vector>
+
+#include "nav/measurements.hpp"
+#include "sim/random.hpp"
+#include "sim/truth.hpp"
+
+namespace sim {
+
+/// [start, start + duration) intervals in s from the start of the run.
+using Intervals = std::vector<std::pair<double, double>>;
+bool inside(const Intervals& iv, double t_s);
+
+struct DvlOptions {
+  bool enabled = true;
+  double rate_hz = 2.0;                  ///< paper table 7: "> 1 Hz"
+  double sigma_fraction_of_speed = 0.004;
+  double sigma_floor_mps = 0.002;
+  bool noise = true;
+  Vec3 lever_b_m = Vec3(1.5, 0.0, 1.0);  ///< DVL head aft-of-bow, below the IMU
+  Vec3 misalignment_rad = Vec3::Zero();  ///< true alpha, beta, gamma
+  double scale_factor = 0.0;             ///< true k
+  double dropout_probability = 0.0;      ///< per ping, independent
+  Intervals bottom_lock_loss;            ///< no bottom lock in these intervals
+};
+
+struct GnssOptions {
+  bool enabled = true;
+  double rate_hz = 1.0;
+  double sigma_horizontal_m = 10.0;      ///< white, per horizontal axis (paper table 7)
+  double sigma_vertical_m = 15.0;
+  double markov_sigma_horizontal_m = 0.0;  ///< first-order Gauss-Markov part (realistic mode)
+  double markov_sigma_vertical_m = 0.0;
+  double markov_tau_s = 300.0;
+  bool noise = true;
+  Vec3 lever_b_m = Vec3(0.0, 0.0, -2.5);  ///< antenna on the mast above the IMU
+  Intervals outages;
+  bool velocity = false;                  ///< Doppler velocity output (default off: the paper aids with position only)
+  double velocity_sigma_mps = 0.05;       ///< per axis, white
+};
+
+struct DepthOptions {
+  bool enabled = true;
+  double rate_hz = 1.0;
+  double sigma_m = 0.05;
+  bool noise = true;
+  Vec3 lever_b_m = Vec3(0.0, 0.0, 1.0);
+  double surface_height_m = 0.0;
+};
+
+/// C_b_d = Rz(gamma) Ry(beta) Rx(alpha).
+Mat3 dvl_dcm_b_d(const Vec3& misalignment_rad);
+
+class DvlModel {
+ public:
+  DvlModel(const DvlOptions& o, std::uint64_t seed) : o_(o), rng_(seed) {}
+  /// True DVL-frame velocity (before scale factor and noise).
+  Vec3 true_v_d(const TruthState& s) const;
+  nav::DvlVelocity measure(const TruthState& s, nav::Time t);
+
+ private:
+  DvlOptions o_;
+  Rng rng_;
+};
+
+class GnssModel {
+ public:
+  GnssModel(const GnssOptions& o, std::uint64_t seed);
+  /// Position at t; advances the Gauss-Markov error by the time since the previous call.
+  nav::GnssPosition position(const TruthState& s, nav::Time t);
+  nav::GnssVelocity velocity(const TruthState& s, nav::Time t);
+  const Vec3& markov_error_ned_m() const { return gm_; }
+
+ private:
+  GnssOptions o_;
+  Rng rng_, rng_vel_;
+  Vec3 gm_ = Vec3::Zero();
+  double last_t_s_ = 0.0;
+  bool started_ = false;
+};
+
+class DepthModel {
+ public:
+  DepthModel(const DepthOptions& o, std::uint64_t seed) : o_(o), rng_(seed) {}
+  nav::Depth measure(const TruthState& s, nav::Time t);
+
+ private:
+  DepthOptions o_;
+  Rng rng_;
+};
+
+}  // namespace sim

@@ -1,0 +1,70 @@
+#include "sim/cli_options.hpp"
+
+#include <cmath>
+#include <sstream>
+
+namespace sim {
+
+void add_scenario_options(CLI::App& app, CliOverrides& o) {
+  app.add_option("--scenario", o.scenario_file, "scenario TOML file (config/sim/*.toml)");
+  app.add_option("--trajectory", o.trajectory, "traj01 | traj02 | traj03 | straight | stationary");
+  app.add_option("--seed", o.seed, "master random seed");
+  app.add_option("--misalignment-deg", o.misalignment_deg, "true DVL misalignment alpha,beta,gamma (deg)")
+      ->delimiter(',')
+      ->expected(3);
+  app.add_option("--scale-factor", o.scale_factor, "true DVL scale factor k");
+  app.add_option("--lat-deg", o.lat_deg, "start latitude (deg)");
+  app.add_option("--lon-deg", o.lon_deg, "start longitude (deg)");
+  app.add_option("--heading-deg", o.heading_deg, "start heading (deg)");
+  app.add_option("--speed-mps", o.speed_mps, "cruise speed (m/s)");
+  app.add_option("--length-m", o.length_m, "trajectory length (m)");
+  app.add_option("--duration-s", o.duration_s, "simulated duration (s; default: the whole trajectory)");
+  app.add_flag("--no-gnss", o.no_gnss, "no GNSS aiding");
+  app.add_flag("--no-dvl", o.no_dvl, "no DVL (GNSS/INS only)");
+  app.add_flag("--no-waves", o.no_waves, "calm water");
+  app.add_flag("--perfect", o.perfect, "error-free sensors");
+  app.add_option("--gnss-outage", o.gnss_outages, "GNSS outage START_S,DURATION_S (repeatable)")->take_all();
+  app.add_option("--gnss-velocity", o.gnss_velocity, "GNSS Doppler velocity aiding on|off (default off)")
+      ->check(CLI::IsMember({"on", "off"}));
+  app.add_option("--calibration", o.calibration, "estimate | known | none")->check(CLI::IsMember({"estimate", "known", "none"}));
+  app.add_flag("--no-calibration", o.no_calibration, "same as --calibration none");
+}
+
+Scenario build_scenario(const CliOverrides& o) {
+  Scenario sc = o.scenario_file.empty() ? Scenario{} : load_scenario(o.scenario_file);
+  constexpr double kDeg = M_PI / 180.0;
+  if (o.trajectory) sc.trajectory.name = *o.trajectory;
+  if (o.seed) sc.seed = *o.seed;
+  if (o.misalignment_deg.size() == 3)
+    sc.dvl.misalignment_rad = Vec3(o.misalignment_deg[0], o.misalignment_deg[1], o.misalignment_deg[2]) * kDeg;
+  if (o.scale_factor) sc.dvl.scale_factor = *o.scale_factor;
+  if (o.lat_deg) sc.start.lat_deg = *o.lat_deg;
+  if (o.lon_deg) sc.start.lon_deg = *o.lon_deg;
+  if (o.heading_deg) sc.start.heading_deg = *o.heading_deg;
+  if (o.speed_mps) sc.trajectory.speed_mps = *o.speed_mps;
+  if (o.length_m) sc.trajectory.length_m = *o.length_m;
+  if (o.duration_s) sc.duration_s = *o.duration_s;
+  if (o.no_gnss) sc.gnss.enabled = false;
+  if (o.no_dvl) sc.dvl.enabled = false;
+  if (o.no_waves) sc.waves.enabled = false;
+  if (o.perfect) {
+    sc.imu.noise = sc.dvl.noise = sc.gnss.noise = sc.depth.noise = false;
+    sc.initial.apply = false;
+  }
+  for (const std::string& s : o.gnss_outages) {
+    std::istringstream is(s);
+    double start = 0, dur = 0;
+    char comma = 0;
+    if (!(is >> start >> comma >> dur) || comma != ',' || dur < 0)
+      throw std::invalid_argument("--gnss-outage expects START_S,DURATION_S (got '" + s + "')");
+    sc.gnss.outages.emplace_back(start, dur);
+  }
+  if (o.gnss_velocity) sc.gnss.velocity = *o.gnss_velocity == "on";
+  if (o.calibration) sc.calibration = calibration_mode_from_string(*o.calibration);
+  if (o.no_calibration) sc.calibration = CalibrationMode::None;
+  sc.source = o.scenario_file.empty() ? "<defaults + command line>" : o.scenario_file + " + command line";
+  validate(sc);
+  return sc;
+}
+
+}  // namespace sim

@@ -1,0 +1,31 @@
+// Command-line options shared by navsim's subcommands: a scenario file plus flags that override
+// single values of it (flags win over the file, the file over the built-in defaults).
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "sim/scenario.hpp"
+
+namespace sim {
+
+struct CliOverrides {
+  std::string scenario_file;
+  std::optional<std::string> trajectory;
+  std::optional<std::uint64_t> seed;
+  std::vector<double> misalignment_deg;
+  std::optional<double> scale_factor, lat_deg, lon_deg, heading_deg, speed_mps, length_m, duration_s;
+  bool no_gnss = false, no_dvl = false, no_waves = false, no_calibration = false, perfect = false;
+  std::vector<std::string> gnss_outages;  ///< "START_S,DURATION_S"
+  std::optional<std::string> gnss_velocity;  ///< on|off
+  std::optional<std::string> calibration;    ///< estimate|known|none
+};
+
+/// Registers the shared flags on a (sub)command.
+void add_scenario_options(CLI::App& app, CliOverrides& o);
+/// Loads the scenario file (if any) and applies the overrides; throws ScenarioError / invalid_argument.
+Scenario build_scenario(const CliOverrides& o);
+
+}  // namespace sim

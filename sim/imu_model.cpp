@@ -1,0 +1,46 @@
+#include "sim/imu_model.hpp"
+
+#include <cmath>
+
+namespace sim {
+
+namespace {
+Vec3 normal3(Rng& r) {
+  const double x = r.normal(), y = r.normal(), z = r.normal();
+  return Vec3(x, y, z);
+}
+}  // namespace
+
+ImuErrorModel::ImuErrorModel(const ImuOptions& opt, std::uint64_t seed)
+    : opt_(opt), rng_(seed), g_rw_(Vec3::Zero()), a_rw_(Vec3::Zero()) {
+  const nav::ImuNoise& n = opt_.spec;
+  g_on_ = n.gyro_bias_initial_sigma_radps * normal3(rng_);
+  a_on_ = n.accel_bias_initial_sigma_mps2 * normal3(rng_);
+  g_gm_ = n.gyro_bias_instability_radps * normal3(rng_);  // stationary start of the GM process
+  a_gm_ = n.accel_bias_instability_mps2 * normal3(rng_);
+}
+
+void ImuErrorModel::gauss_markov(Vec3& b, double sigma, double tau, double dt, Rng& rng) {
+  if (sigma <= 0.0 || tau <= 0.0) {
+    b.setZero();
+    return;
+  }
+  const double phi = std::exp(-dt / tau);
+  b = phi * b + sigma * std::sqrt(1.0 - phi * phi) * normal3(rng);
+}
+
+nav::ImuSample ImuErrorModel::corrupt(const nav::ImuSample& ideal) {
+  if (!opt_.noise) return ideal;
+  const nav::ImuNoise& n = opt_.spec;
+  const double dt = ideal.dt_s, sdt = std::sqrt(dt);
+  nav::ImuSample s = ideal;
+  s.dtheta_b_rad += gyro_bias_radps() * dt + n.gyro_arw_rad_per_sqrt_s * sdt * normal3(rng_);
+  s.dvel_b_mps += accel_bias_mps2() * dt + n.accel_vrw_mps_per_sqrt_s * sdt * normal3(rng_);
+  gauss_markov(g_gm_, n.gyro_bias_instability_radps, n.gyro_bias_tau_s, dt, rng_);
+  gauss_markov(a_gm_, n.accel_bias_instability_mps2, n.accel_bias_tau_s, dt, rng_);
+  g_rw_ += n.gyro_rrw_radps_per_sqrt_s * sdt * normal3(rng_);
+  a_rw_ += n.accel_rrw_mps2_per_sqrt_s * sdt * normal3(rng_);
+  return s;
+}
+
+}  // namespace sim

@@ -1,0 +1,315 @@
+// TOML scenario reader: one Section per table; every key read is remembered and any key left
+// over is an error ("unknown key"), so typos never pass silently.
+#include "sim/scenario.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <toml++/toml.h>
+
+namespace sim {
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kUg = 9.80665e-6;
+
+class Section {
+ public:
+  Section(const toml::table* t, std::string path, const std::string& file) : t_(t), path_(std::move(path)), file_(file) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& reason) const {
+    throw ScenarioError(file_ + ": " + full(key) + ": " + reason);
+  }
+  std::string full(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+  const toml::node* get(const std::string& key) {
+    if (t_ == nullptr) return nullptr;
+    used_.insert(key);
+    return t_->get(key);
+  }
+  void num(const std::string& key, double& out, double scale = 1.0) {
+    const toml::node* n = get(key);
+    if (n == nullptr) return;
+    if (auto v = n->value<double>()) {
+      if (!std::isfinite(*v)) fail(key, "must be finite");
+      out = *v * scale;
+    } else {
+      fail(key, "expected a number");
+    }
+  }
+  void nonneg(const std::string& key, double& out, double scale = 1.0) {
+    num(key, out, scale);
+    if (out < 0.0) fail(key, "must be >= 0");
+  }
+  void positive(const std::string& key, double& out, double scale = 1.0) {
+    num(key, out, scale);
+    if (!(out > 0.0)) fail(key, "must be > 0");
+  }
+  void integer(const std::string& key, int& out) {
+    const toml::node* n = get(key);
+    if (n == nullptr) return;
+    if (!n->is_integer()) fail(key, "expected an integer");
+    out = static_cast<int>(*n->value<std::int64_t>());
+  }
+  void boolean(const std::string& key, bool& out) {
+    const toml::node* n = get(key);
+    if (n == nullptr) return;
+    if (!n->is_boolean()) fail(key, "expected true or false");
+    out = *n->value<bool>();
+  }
+  void str(const std::string& key, std::string& out) {
+    const toml::node* n = get(key);
+    if (n == nullptr) return;
+    if (!n->is_string()) fail(key, "expected a string");
+    out = *n->value<std::string>();
+  }
+  void vec3(const std::string& key, Vec3& out, double scale = 1.0) {
+    const toml::node* n = get(key);
+    if (n == nullptr) return;
+    const toml::array* a = n->as_array();
+    if (a == nullptr || a->size() != 3) fail(key, "expected an array of 3 numbers");
+    for (int i = 0; i < 3; ++i) {
+      auto v = (*a)[static_cast<std::size_t>(i)].value<double>();
+      if (!v || !std::isfinite(*v)) fail(key, "expected an array of 3 numbers");
+      out[i] = *v * scale;
+    }
+  }
+  void intervals(const std::string& key, Intervals& out) {
+    const toml::node* n = get(key);
+    if (n == nullptr) return;
+    const toml::array* a = n->as_array();
+    if (a == nullptr) fail(key, "expected an array of [start_s, duration_s] pairs");
+    out.clear();
+    for (const toml::node& e : *a) {
+      const toml::array* p = e.as_array();
+      if (p == nullptr || p->size() != 2) fail(key, "expected an array of [start_s, duration_s] pairs");
+      auto s = (*p)[0].value<double>(), d = (*p)[1].value<double>();
+      if (!s || !d || *d < 0.0) fail(key, "each entry is [start_s, duration_s] with duration_s >= 0");
+      out.emplace_back(*s, *d);
+    }
+  }
+  Section sub(const std::string& key) {
+    const toml::node* n = get(key);
+    if (n != nullptr && !n->is_table()) fail(key, "expected a table [" + full(key) + "]");
+    return Section(n != nullptr ? n->as_table() : nullptr, full(key), file_);
+  }
+  /// Every key not read above is unknown.
+  void finish() const {
+    if (t_ == nullptr) return;
+    for (const auto& [k, v] : *t_) {
+      const std::string key(k.str());
+      if (!used_.count(key)) fail(key, "unknown key");
+    }
+  }
+
+ private:
+  const toml::table* t_;
+  std::string path_;
+  const std::string& file_;
+  std::set<std::string> used_;
+};
+
+void read_trajectory(Section s, TrajectoryOptions& t) {
+  s.str("name", t.name);
+  s.positive("speed_mps", t.speed_mps);
+  s.positive("length_m", t.length_m);
+  s.nonneg("turn_radius_m", t.turn_radius_m);
+  s.positive("turn_blend_s", t.turn_blend_s);
+  s.positive("accel_time_s", t.accel_time_s);
+  s.positive("stationary_s", t.stationary_s);
+  s.nonneg("perturb_fraction", t.perturb_fraction);
+  s.finish();
+}
+
+void read_start(Section s, StartPoint& p) {
+  s.num("lat_deg", p.lat_deg);
+  s.num("lon_deg", p.lon_deg);
+  s.num("h_m", p.h_m);
+  s.num("heading_deg", p.heading_deg);
+  if (std::abs(p.lat_deg) > 85.0) s.fail("lat_deg", "must be within +-85 deg (NED mechanization)");
+  s.finish();
+}
+
+void read_waves(Section s, WaveOptions& w) {
+  s.boolean("enabled", w.enabled);
+  s.nonneg("significant_height_m", w.significant_height_m);
+  s.positive("peak_period_s", w.peak_period_s);
+  s.positive("jonswap_gamma", w.jonswap_gamma);
+  s.integer("components", w.components);
+  s.positive("min_frequency_ratio", w.min_frequency_ratio);
+  s.positive("max_frequency_ratio", w.max_frequency_ratio);
+  s.num("mean_direction_deg", w.mean_direction_deg);
+  s.nonneg("direction_spread_deg", w.direction_spread_deg);
+  s.nonneg("roll_gain", w.roll_gain);
+  s.nonneg("pitch_gain", w.pitch_gain);
+  if (w.components < 0 || w.components > 1000) s.fail("components", "must be in [0, 1000]");
+  s.finish();
+}
+
+void read_imu(Section s, ImuOptions& o) {
+  nav::ImuNoise& n = o.spec;
+  s.positive("rate_hz", o.rate_hz);
+  s.boolean("noise", o.noise);
+  s.nonneg("gyro_arw_deg_per_sqrt_h", n.gyro_arw_rad_per_sqrt_s, kDeg / 60.0);
+  s.nonneg("gyro_bias_instability_deg_per_h", n.gyro_bias_instability_radps, kDeg / 3600.0);
+  s.positive("gyro_bias_tau_s", n.gyro_bias_tau_s);
+  s.nonneg("gyro_rrw_deg_per_h_per_sqrt_h", n.gyro_rrw_radps_per_sqrt_s, kDeg / 3600.0 / 60.0);
+  s.nonneg("gyro_bias_initial_deg_per_h", n.gyro_bias_initial_sigma_radps, kDeg / 3600.0);
+  s.nonneg("accel_vrw_mps_per_sqrt_h", n.accel_vrw_mps_per_sqrt_s, 1.0 / 60.0);
+  s.nonneg("accel_bias_instability_ug", n.accel_bias_instability_mps2, kUg);
+  s.positive("accel_bias_tau_s", n.accel_bias_tau_s);
+  s.nonneg("accel_rrw_ug_per_sqrt_h", n.accel_rrw_mps2_per_sqrt_s, kUg / 60.0);
+  s.nonneg("accel_bias_initial_ug", n.accel_bias_initial_sigma_mps2, kUg);
+  const double steps = 1e9 / o.rate_hz;
+  if (std::abs(steps - std::round(steps)) > 1e-6) s.fail("rate_hz", "the IMU period must be a whole number of ns");
+  s.finish();
+}
+
+void read_dvl(Section s, DvlOptions& o) {
+  s.boolean("enabled", o.enabled);
+  s.positive("rate_hz", o.rate_hz);
+  s.nonneg("sigma_fraction_of_speed", o.sigma_fraction_of_speed);
+  s.nonneg("sigma_floor_mps", o.sigma_floor_mps);
+  s.boolean("noise", o.noise);
+  s.vec3("lever_arm_m", o.lever_b_m);
+  s.vec3("misalignment_deg", o.misalignment_rad, kDeg);
+  s.num("scale_factor", o.scale_factor);
+  s.nonneg("dropout_probability", o.dropout_probability);
+  s.intervals("bottom_lock_loss", o.bottom_lock_loss);
+  if (o.dropout_probability > 1.0) s.fail("dropout_probability", "must be in [0, 1]");
+  if (o.scale_factor <= -0.5 || o.scale_factor >= 0.5) s.fail("scale_factor", "must be in (-0.5, 0.5)");
+  s.finish();
+}
+
+void read_gnss(Section s, GnssOptions& o) {
+  s.boolean("enabled", o.enabled);
+  s.positive("rate_hz", o.rate_hz);
+  s.nonneg("sigma_horizontal_m", o.sigma_horizontal_m);
+  s.nonneg("sigma_vertical_m", o.sigma_vertical_m);
+  s.nonneg("markov_sigma_horizontal_m", o.markov_sigma_horizontal_m);
+  s.nonneg("markov_sigma_vertical_m", o.markov_sigma_vertical_m);
+  s.positive("markov_tau_s", o.markov_tau_s);
+  s.boolean("noise", o.noise);
+  s.vec3("lever_arm_m", o.lever_b_m);
+  s.intervals("outages", o.outages);
+  s.boolean("velocity", o.velocity);
+  s.nonneg("velocity_sigma_mps", o.velocity_sigma_mps);
+  s.finish();
+}
+
+void read_depth(Section s, DepthOptions& o) {
+  s.boolean("enabled", o.enabled);
+  s.positive("rate_hz", o.rate_hz);
+  s.nonneg("sigma_m", o.sigma_m);
+  s.boolean("noise", o.noise);
+  s.vec3("lever_arm_m", o.lever_b_m);
+  s.num("surface_height_m", o.surface_height_m);
+  s.finish();
+}
+
+void read_initial(Section s, InitialErrors& o) {
+  s.boolean("apply", o.apply);
+  s.nonneg("heading_sigma_deg", o.heading_sigma_deg);
+  s.nonneg("level_sigma_deg", o.level_sigma_deg);
+  s.nonneg("position_sigma_m", o.position_sigma_m);
+  s.nonneg("velocity_sigma_mps", o.velocity_sigma_mps);
+  s.finish();
+}
+
+void read_montecarlo(Section s, MonteCarloOptions& o) {
+  s.nonneg("misalignment_uniform_deg", o.misalignment_uniform_deg);
+  s.nonneg("scale_factor_sigma", o.scale_factor_sigma);
+  s.vec3("set2_misalignment_deg", o.set2_misalignment_deg);
+  s.num("set2_scale_factor", o.set2_scale_factor);
+  s.positive("set2_speed_min_mps", o.set2_speed_min_mps);
+  s.positive("set2_speed_max_mps", o.set2_speed_max_mps);
+  s.nonneg("set2_perturb_fraction", o.set2_perturb_fraction);
+  s.nonneg("noise_scale_min", o.noise_scale_min);
+  s.nonneg("noise_scale_max", o.noise_scale_max);
+  if (o.set2_speed_max_mps < o.set2_speed_min_mps) s.fail("set2_speed_max_mps", "must be >= set2_speed_min_mps");
+  if (o.noise_scale_max < o.noise_scale_min) s.fail("noise_scale_max", "must be >= noise_scale_min");
+  s.finish();
+}
+
+}  // namespace
+
+const char* to_string(CalibrationMode m) {
+  switch (m) {
+    case CalibrationMode::Estimate: return "estimate";
+    case CalibrationMode::Known: return "known";
+    case CalibrationMode::None: return "none";
+  }
+  return "?";
+}
+
+CalibrationMode calibration_mode_from_string(const std::string& s) {
+  if (s == "estimate") return CalibrationMode::Estimate;
+  if (s == "known") return CalibrationMode::Known;
+  if (s == "none") return CalibrationMode::None;
+  throw std::invalid_argument("calibration mode must be estimate, known or none (got '" + s + "')");
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& source) {
+  toml::table root;
+  try {
+    root = toml::parse(text, source);
+  } catch (const toml::parse_error& e) {
+    std::ostringstream os;
+    os << source << ":" << e.source().begin.line << ":" << e.source().begin.column << ": " << e.description();
+    throw ScenarioError(os.str());
+  }
+  Scenario sc;
+  sc.source = source;
+  Section top(&root, "", sc.source);
+  int seed = -1;
+  top.integer("seed", seed);
+  if (seed >= 0) sc.seed = static_cast<std::uint64_t>(seed);
+  top.nonneg("duration_s", sc.duration_s);
+  std::string mode;
+  top.str("calibration", mode);
+  if (!mode.empty()) {
+    try {
+      sc.calibration = calibration_mode_from_string(mode);
+    } catch (const std::invalid_argument& e) {
+      top.fail("calibration", e.what());
+    }
+  }
+  read_trajectory(top.sub("trajectory"), sc.trajectory);
+  read_start(top.sub("start"), sc.start);
+  read_waves(top.sub("waves"), sc.waves);
+  read_imu(top.sub("imu"), sc.imu);
+  read_dvl(top.sub("dvl"), sc.dvl);
+  read_gnss(top.sub("gnss"), sc.gnss);
+  read_depth(top.sub("depth"), sc.depth);
+  read_initial(top.sub("initial"), sc.initial);
+  read_montecarlo(top.sub("montecarlo"), sc.montecarlo);
+  top.finish();
+  validate(sc);
+  return sc;
+}
+
+Scenario load_scenario(const std::string& path) {
+  toml::table root;
+  std::ifstream f(path);
+  if (!f) throw ScenarioError(path + ": cannot open file");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return parse_scenario(ss.str(), path);
+}
+
+void validate(const Scenario& s) {
+  const std::string& f = s.source;
+  auto bad = [&](const std::string& key, const std::string& why) { throw ScenarioError(f + ": " + key + ": " + why); };
+  const auto& names = builtin_trajectory_names();
+  if (std::find(names.begin(), names.end(), s.trajectory.name) == names.end())
+    bad("trajectory.name", "unknown trajectory '" + s.trajectory.name + "' (traj01, traj02, traj03, straight, stationary)");
+  if (s.imu.rate_hz < s.dvl.rate_hz || s.imu.rate_hz < s.gnss.rate_hz || s.imu.rate_hz < s.depth.rate_hz)
+    bad("imu.rate_hz", "aiding rates must not exceed the IMU rate");
+  if (s.waves.max_frequency_ratio <= s.waves.min_frequency_ratio)
+    bad("waves.max_frequency_ratio", "must be > waves.min_frequency_ratio");
+}
+
+}  // namespace sim

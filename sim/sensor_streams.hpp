@@ -1,0 +1,33 @@
+// Builds the truth of a scenario and every sensor stream it produces, in time order.
+// Time base: nav::Time 0 = trajectory start; the IMU ticks every round(1e9 / rate_hz) ns and
+// every aiding measurement is valid on an IMU tick (k-th sample of a sensor at rate r is at the
+// IMU tick nearest to k / r). Independent random streams per sensor (random.hpp: stream_seed).
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "nav/measurements.hpp"
+#include "sim/scenario.hpp"
+#include "sim/truth.hpp"
+
+namespace sim {
+
+struct SensorStreams {
+  std::int64_t imu_period_ns = 10'000'000;
+  std::vector<nav::ImuSample> imu;
+  std::vector<nav::GnssPosition> gnss;
+  std::vector<nav::GnssVelocity> gnss_velocity;
+  std::vector<nav::DvlVelocity> dvl;
+  std::vector<nav::Depth> depth;
+};
+
+/// The trajectory (possibly perturbed by the seed) with the seeded waves and the start point.
+Truth make_truth(const Scenario& sc);
+/// Simulated duration: scenario.duration_s if > 0, else the trajectory's.
+double run_duration_s(const Scenario& sc, const Truth& truth);
+std::int64_t imu_period_ns(const Scenario& sc);
+/// All streams over (0, duration]. The IMU stream has one sample per tick.
+SensorStreams generate_streams(const Scenario& sc, const Truth& truth);
+
+}  // namespace sim

@@ -15,3 +15,9 @@ if(TARGET drivers_transport AND TARGET drivers_kvh)
   gtest_discover_tests(test_drivers_transport TEST_PREFIX "transport." DISCOVERY_TIMEOUT 30
                        PROPERTIES TIMEOUT 60)
 endif()
+
+if(TARGET drivers_pps)
+  add_executable(test_drivers_pps ${CMAKE_CURRENT_LIST_DIR}/pps_test.cpp)
+  target_link_libraries(test_drivers_pps PRIVATE drivers_pps GTest::gtest_main navd_warnings)
+  gtest_discover_tests(test_drivers_pps TEST_PREFIX "pps." DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 30)
+endif()

@@ -1,0 +1,57 @@
+// libFuzzer target for the KVH 1750/1775 framer and parser.
+// First byte picks the format and config; the rest is fed in chunks whose
+// sizes come from the data itself, so chunk boundaries are fuzzed too.
+// Invariants checked: framer steps consume 1..size bytes; every delivered
+// sample re-encodes to a frame the framer accepts (round trip).
+#include <cstddef>
+#include <cstdint>
+#include <cstdlib>
+#include <span>
+
+#include "drivers/kvh/kvh_encoder.hpp"
+#include "drivers/kvh/kvh_framer.hpp"
+#include "drivers/kvh/kvh_parser.hpp"
+
+namespace {
+
+struct CheckingSink : drivers::KvhSink {
+  drivers::KvhConfig cfg;
+  void on_sample(const drivers::KvhSample& s) override {
+    std::uint8_t buf[drivers::kKvhMaxFrameLen];
+    const std::size_t n = drivers::kvh_encode(s.raw, buf);
+    const auto c = drivers::kvh_frame_at(std::span(buf, n), cfg);
+    if (n == 0 || c.result.status != drivers::FrameStatus::good || c.result.consumed != n) std::abort();
+  }
+};
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size < 2) return 0;
+  drivers::KvhConfig cfg;
+  cfg.format = static_cast<drivers::KvhFormat>(data[0] % 3);
+  cfg.gyro_mode = (data[0] & 0x04) ? drivers::KvhGyroMode::rate : drivers::KvhGyroMode::delta;
+  cfg.angle_unit = (data[0] & 0x08) ? drivers::KvhAngleUnit::deg : drivers::KvhAngleUnit::rad;
+  cfg.accel_mode = (data[0] & 0x10) ? drivers::KvhAccelMode::delta_velocity_mps : drivers::KvhAccelMode::g;
+  cfg.verify_bit_ab_checksum = data[0] & 0x20;
+  const std::size_t chunk = 1 + data[1] % 64;
+  const std::span<const std::uint8_t> in(data + 2, size - 2);
+
+  // Stateful framer contract over the whole input.
+  drivers::KvhFramer framer(cfg);
+  for (auto rest = in; !rest.empty();) {
+    const auto r = framer.step(rest);
+    if (r.consumed == 0 || r.consumed > rest.size()) std::abort();
+    if (r.status == drivers::FrameStatus::good && framer.frame().empty()) std::abort();
+    rest = rest.subspan(r.consumed);
+  }
+
+  // Parser over fuzzed chunk boundaries.
+  drivers::KvhParser parser(cfg);
+  CheckingSink sink;
+  sink.cfg = cfg;
+  for (std::size_t i = 0; i < in.size(); i += chunk)
+    parser.feed(in.subspan(i, std::min(chunk, in.size() - i)), static_cast<std::int64_t>(i), sink);
+  if (parser.stats().bytes_in != in.size()) std::abort();
+  return 0;
+}

@@ -1,0 +1,10 @@
+# Simulator tests (sim/): one program per file.
+foreach(t strapdown_reproduction_test trajectory_test sensor_noise_test scenario_test export_test run_test)
+  if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp" AND TARGET sim)
+    add_executable(sim_${t} ${t}.cpp)
+    target_link_libraries(sim_${t} PRIVATE sim GTest::gtest_main navd_warnings)
+    target_compile_definitions(sim_${t} PRIVATE NAVD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                               NAVSIM_EXE="$<TARGET_FILE:navsim>")
+    gtest_discover_tests(sim_${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS sim)
+  endif()
+endforeach()

@@ -14,6 +14,7 @@ RejectReason run(const Sentence& s, MonoTimeNs t, Message& out) noexcept {
 
 RejectReason decode(const Sentence& s, MonoTimeNs t_rx_ns, Message& out) noexcept {
   const std::string_view f = s.formatter;
+  if (f == "PASHR" && s.raw[0] == '$') return run<Pashr, decode_pashr>(s, t_rx_ns, out);
   if (s.talker.size() != 2 || f.size() != 3 || s.raw.empty() || s.raw[0] != '$')
     return RejectReason::unknown_sentence;
   switch (f[0]) {

@@ -21,6 +21,7 @@ RejectReason decode_vtg(const Sentence& s, Vtg& out) noexcept;
 RejectReason decode_hdt(const Sentence& s, Hdt& out) noexcept;
 RejectReason decode_dbt(const Sentence& s, Dbt& out) noexcept;
 RejectReason decode_dpt(const Sentence& s, Dpt& out) noexcept;
+RejectReason decode_pashr(const Sentence& s, Pashr& out) noexcept;
 
 /// Helpers shared by the decoders (and by other NMEA-style sensors).
 /// Empty field -> nullopt, none; text that is not a decimal -> malformed.
@@ -33,9 +34,5 @@ RejectReason check_range(const std::optional<double>& v, double lo, double hi) n
 RejectReason opt_position(std::string_view lat, std::string_view ns, std::string_view lon,
                           std::string_view ew, std::optional<LatLon>& out) noexcept;
 
-inline constexpr double kKnotToMps = 1852.0 / 3600.0;  ///< 1 kn = 1852 m/h (exact)
-inline constexpr double kKmhToMps = 1000.0 / 3600.0;
-inline constexpr double kFootToM = 0.3048;             ///< international foot (exact)
-inline constexpr double kFathomToM = 1.8288;           ///< 6 ft (exact)
 
 }  // namespace drivers::nmea

@@ -1,4 +1,5 @@
-// GNSS sentence decoders: GGA, RMC, GST, ZDA, VTG, HDT (any talker).
+// GNSS sentence decoders: GGA, RMC, GST, ZDA, VTG, HDT (any talker), and
+// the $PASHR attitude sentence (layout and signs: see Pashr in messages.hpp).
 // Field layouts: NMEA 0183 v4.11 (summarised in shared/docs/protocols.md).
 // Quirks: empty fields are "unknown", not errors; old (NMEA 1.x) VTG without
 // unit letters is accepted; RMC without the 2.3 mode field is accepted.
@@ -164,6 +165,28 @@ RejectReason decode_hdt(const Sentence& s, Hdt& out) noexcept {
   NAVD_TRY(opt_decimal(s.field(0), out.heading_deg));
   if (s.field_count >= 2 && !s.field(1).empty() && s.field(1) != "T") return RejectReason::malformed;
   NAVD_TRY(check_range(out.heading_deg, 0.0, 360.0));
+  return RejectReason::none;
+}
+
+RejectReason decode_pashr(const Sentence& s, Pashr& out) noexcept {
+  if (s.field_count < 10) return RejectReason::malformed;
+  NAVD_TRY(opt_time(s.field(0), out.utc));
+  NAVD_TRY(opt_decimal(s.field(1), out.heading_deg));
+  if (!s.field(2).empty() && s.field(2) != "T") return RejectReason::malformed;
+  NAVD_TRY(opt_decimal(s.field(3), out.roll_deg));
+  NAVD_TRY(opt_decimal(s.field(4), out.pitch_deg));
+  NAVD_TRY(opt_decimal(s.field(5), out.heave_m));
+  NAVD_TRY(opt_decimal(s.field(6), out.roll_sigma_deg));
+  NAVD_TRY(opt_decimal(s.field(7), out.pitch_sigma_deg));
+  NAVD_TRY(opt_decimal(s.field(8), out.heading_sigma_deg));
+  NAVD_TRY(opt_uint(s.field(9), out.gnss_quality));
+  NAVD_TRY(opt_uint(s.field(10), out.ins_status));
+  NAVD_TRY(check_range(out.heading_deg, 0.0, 360.0));
+  NAVD_TRY(check_range(out.roll_deg, -180.0, 180.0));
+  NAVD_TRY(check_range(out.pitch_deg, -90.0, 90.0));
+  NAVD_TRY(check_range(out.heave_m, -100.0, 100.0));
+  for (const auto* v : {&out.roll_sigma_deg, &out.pitch_sigma_deg, &out.heading_sigma_deg})
+    NAVD_TRY(check_range(*v, 0.0, 360.0));
   return RejectReason::none;
 }
 

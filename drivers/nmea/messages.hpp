@@ -121,13 +121,42 @@ struct Dpt {
   std::optional<double> max_range_m;
 };
 
+/// $PASHR attitude (Applanix/Hemisphere/Trimble "PASHR" layout): UTC,
+/// heading true, 'T', roll, pitch, heave, roll sigma, pitch sigma, heading
+/// sigma, GNSS quality (0 none, 1 GNSS, 2 RTK), INS status (0 not aligned /
+/// GNSS-only, 1 aligned). Vendor sign conventions differ and are *unconfirmed*
+/// (protocols.md), so navd states its own, NED / Tait-Bryan Z-Y-X:
+///   roll_deg  > 0: starboard (right) side down
+///   pitch_deg > 0: bow up
+///   heave_m   > 0: up
+///   heading_deg: true, clockwise from north, [0, 360)
+struct Pashr {
+  MonoTimeNs t_rx_ns = 0;
+  TalkerId talker = TalkerId::from("P");
+  std::optional<TimeOfDay> utc;
+  std::optional<double> heading_deg;
+  std::optional<double> roll_deg;
+  std::optional<double> pitch_deg;
+  std::optional<double> heave_m;
+  std::optional<double> roll_sigma_deg;
+  std::optional<double> pitch_sigma_deg;
+  std::optional<double> heading_sigma_deg;
+  std::optional<std::uint32_t> gnss_quality;
+  std::optional<std::uint32_t> ins_status;
+};
+
 /// A sentence that split and checked fine but is not one of the above; only
 /// produced when the parser passes unknown sentences on (see NmeaOptions).
 struct Other {
   MonoTimeNs t_rx_ns = 0;
 };
 
-using Message = std::variant<Other, Gga, Rmc, Gst, Zda, Vtg, Hdt, Dbt, Dpt>;
+using Message = std::variant<Other, Gga, Rmc, Gst, Zda, Vtg, Hdt, Dbt, Dpt, Pashr>;
+
+inline constexpr double kKnotToMps = 1852.0 / 3600.0;  ///< 1 kn = 1852 m/h (exact)
+inline constexpr double kKmhToMps = 1000.0 / 3600.0;
+inline constexpr double kFootToM = 0.3048;             ///< international foot (exact)
+inline constexpr double kFathomToM = 1.8288;           ///< 6 ft (exact)
 
 /// Plausibility limits shared by decoder and encoder.
 inline constexpr double kMaxSpeedMps = 600.0;     ///< faster than any vessel/aircraft receiver limit

@@ -15,3 +15,4 @@ target_compile_definitions(test_drivers_nmea PRIVATE NAVD_GPSD_NMEA_DIR="${NAVD_
 target_link_libraries(test_drivers_nmea PRIVATE drivers_nmea nlohmann_json::nlohmann_json
   GTest::gtest_main navd_warnings)
 gtest_discover_tests(test_drivers_nmea TEST_PREFIX "drivers_nmea.")
+target_sources(test_drivers_nmea PRIVATE "${_tp_dir}/nmea_parser_test.cpp" "${_tp_dir}/nmea_encoder_test.cpp")

@@ -1,0 +1,251 @@
+#include "nav/inertial_alignment.hpp"
+
+#include <Eigen/SVD>
+#include <cmath>
+
+namespace nav {
+namespace {
+
+bool finite(const Vec3& v) { return v.allFinite(); }
+
+// (x - sin x) / x^3 and (x^2/2 - 1 + cos x) / x^4, stable for small x (series below 1, whose
+// terms fall by x^2 / ((2k+4)(2k+5)) each, so 10 terms are exact to double precision).
+double f3(double x) {
+  if (std::abs(x) >= 1.0) return (x - std::sin(x)) / (x * x * x);
+  double term = 1.0 / 6.0, sum = 0.0;
+  for (int k = 0; k < 10; ++k) {
+    sum += term;
+    term *= -x * x / ((2.0 * k + 4.0) * (2.0 * k + 5.0));
+  }
+  return sum;
+}
+double f4(double x) {
+  if (std::abs(x) >= 1.0) return (0.5 * x * x - 1.0 + std::cos(x)) / (x * x * x * x);
+  double term = 1.0 / 24.0, sum = 0.0;
+  for (int k = 0; k < 10; ++k) {
+    sum += term;
+    term *= -x * x / ((2.0 * k + 5.0) * (2.0 * k + 6.0));
+  }
+  return sum;
+}
+
+// Least-squares inefficiency factors of the projected fit, relative to the optimal gyrocompass
+// (see sigma_attitude_rad below). Computed once, offline, as the standard deviation of the OLS
+// coefficient of t^3 (heading) resp. t^2 (tilt) with regressors {1, t, t^2, t^3} on [0, T] when
+// the residual is a doubly (ARW) or singly (VRW) integrated Brownian motion of the position
+// domain, normalised to the optimal slope estimators (discretised with 2e4 points).
+constexpr double kHeadingArwFactor = 1.28;  // vs ARW / (W sqrt(T))
+constexpr double kHeadingVrwFactor = 5.05;  // vs VRW / (g W T^1.5)
+constexpr double kTiltVrwFactor = 2.80;     // vs VRW / (g sqrt(T))
+
+}  // namespace
+
+InertialFrameAligner::InertialFrameAligner(const Geodetic& approximate_position,
+                                           const AlignmentConfig& config, double min_duration_s)
+    : position_(approximate_position),
+      config_(config),
+      min_duration_s_(min_duration_s),
+      omega_ie_n_(Earth::wgs84().omega_ie_n(approximate_position.lat_rad)),
+      gravity_n_(Earth::wgs84().gravity_n(approximate_position.lat_rad, approximate_position.h_m)) {}
+
+void InertialFrameAligner::reset() {
+  const Geodetic p = position_;
+  const AlignmentConfig c = config_;
+  const double m = min_duration_s_;
+  const std::uint64_t rej = rejected_, rst = restarts_;
+  *this = InertialFrameAligner(p, c, m);
+  rejected_ = rej;
+  restarts_ = rst;
+}
+
+bool InertialFrameAligner::add(const ImuSample& s) {
+  last_reject_ = Reject::None;
+  if (!finite(s.dtheta_b_rad) || !finite(s.dvel_b_mps) || !std::isfinite(s.dt_s)) {
+    last_reject_ = Reject::NonFinite;
+  } else if (!(s.dt_s > 0.0) || s.dt_s > 1.0) {
+    last_reject_ = Reject::BadInterval;
+  } else if (started_ && s.t <= last_t_) {
+    last_reject_ = Reject::TimeNotIncreasing;
+  }
+  if (last_reject_ != Reject::None) {
+    ++rejected_;
+    return false;
+  }
+  if (started_) {
+    // A gap: the increments of the missing interval cannot be recovered, C_b0_b would be wrong.
+    const double gap_s = seconds_between(last_t_, s.t) - s.dt_s;
+    if (std::abs(gap_s) > 0.5 * s.dt_s) {
+      const std::uint64_t rst = restarts_ + 1;
+      reset();
+      restarts_ = rst;
+    }
+  }
+  if (!started_) start_from(s);
+  integrate(s);
+  return true;
+}
+
+void InertialFrameAligner::start_from(const ImuSample& s) {
+  started_ = true;
+  t0_ = Time{s.t.ns - static_cast<std::int64_t>(std::llround(s.dt_s * 1e9))};
+  last_t_ = t0_;
+}
+
+void InertialFrameAligner::integrate(const ImuSample& s) {
+  const Vec3& dth = s.dtheta_b_rad;
+  const Vec3& dv = s.dvel_b_mps;
+  const double dt = seconds_between(last_t_, s.t);
+
+  // Two-sample coning (rotation vector) and sculling corrections with the previous increments
+  // (Groves 2013 eqs. 5.97-5.98 style; Savage 1998). Both vanish for the very first sample.
+  const Vec3 phi = dth + (1.0 / 12.0) * prev_dtheta_.cross(dth);
+  const Vec3 dv_rot =
+      dv + 0.5 * dth.cross(dv) + (1.0 / 12.0) * (prev_dtheta_.cross(dv) + prev_dvel_.cross(dth));
+
+  // Velocity and position loci in b0: dV = C_b0_b(k-1) dv_rot; trapezoid for the second integral.
+  const Vec3 dV = q_b0_b_ * dv_rot;
+  p_b0_ += v_b0_ * dt + 0.5 * dV * dt;
+  v_b0_ += dV;
+  q_b0_b_ = (q_b0_b_ * quat_from_rotvec(phi)).normalized();
+  prev_dtheta_ = dth;
+  prev_dvel_ = dv;
+  last_t_ = s.t;
+  elapsed_s_ = seconds_between(t0_, s.t);
+
+  // Running sums of the projected Wahba problem.
+  const double t = elapsed_s_;
+  const Vec3 q = reference_position(t);
+  ++n_;
+  s_t_ += t;
+  s_tt_ += t * t;
+  s_p_ += p_b0_;
+  s_tp_ += t * p_b0_;
+  s_q_ += q;
+  s_tq_ += t * q;
+  s_qp_ += q * p_b0_.transpose();
+}
+
+// q(t) = int_0^t int_0^s C_n0_n(u) (-g_n) du ds with C_n0_n(u) = exp(u K), K = [w_ie_n x]
+// (moored: the NED frame turns with the Earth only). Rodrigues: exp(uK) = I + sin(wu)/w K +
+// (1 - cos wu)/w^2 K^2, integrated twice in closed form:
+//   int int exp(uK) = t^2/2 I + t^3 f3(wt) K + t^4 f4(wt) K^2.
+Vec3 InertialFrameAligner::reference_position(double t) const {
+  const double w = omega_ie_n_.norm();
+  const double x = w * t;
+  const Vec3 f = -gravity_n_;
+  const Vec3 kf = omega_ie_n_.cross(f);
+  const Vec3 kkf = omega_ie_n_.cross(kf);
+  return 0.5 * t * t * f + t * t * t * f3(x) * kf + t * t * t * t * f4(x) * kkf;
+}
+
+// Wahba with nuisance terms. For a fixed rotation R the cost
+//   J = sum_k |q_k - R p_k - c0 - c1 t_k|^2
+// is minimised over (c0, c1) by the least-squares fit of (q - R p) on {1, t}; with M the
+// projector on the complement of span{1, t} (M = I - X (X^T X)^-1 X^T, X = [1 t]),
+//   J = sum |M q|^2 + sum |M p|^2 - 2 tr(R^T B),  B = Q^T M P
+//     = S_qp - [S_q S_tq] (X^T X)^-1 [S_p S_tp]^T,
+// so R is Wahba's solution for the attitude-profile matrix B (Markley 1988 SVD method:
+// B = U S V^T, R = U diag(1, 1, det U det V) V^T).
+std::optional<Mat3> InertialFrameAligner::C_n0_b0() const {
+  if (!started_ || n_ < 10 || elapsed_s_ < min_duration_s_) return std::nullopt;
+  const double nn = static_cast<double>(n_);
+  const double det = nn * s_tt_ - s_t_ * s_t_;
+  if (!(det > 0.0)) return std::nullopt;
+  const double a00 = s_tt_ / det, a01 = -s_t_ / det, a11 = nn / det;
+  const Mat3 B = s_qp_ - (a00 * s_q_ * s_p_.transpose() +
+                          a01 * (s_q_ * s_tp_.transpose() + s_tq_ * s_p_.transpose()) +
+                          a11 * s_tq_ * s_tp_.transpose());
+  if (!B.allFinite()) return std::nullopt;
+  const Eigen::JacobiSVD<Mat3> svd(B, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Vec3 sv = svd.singularValues();
+  // Rank 2 needed: the vertical (gravity) and the direction in which the Earth's rotation has
+  // turned gravity in b0. Its singular value grows as (W t)^2 relative to the first.
+  if (!(sv(0) > 0.0) || !(sv(1) > 1e-10 * sv(0))) return std::nullopt;
+  const Mat3 U = svd.matrixU();
+  const Mat3 V = svd.matrixV();
+  const double d = U.determinant() * V.determinant();
+  const Mat3 R = U * Vec3(1.0, 1.0, d).asDiagonal() * V.transpose();
+  if (!R.allFinite()) return std::nullopt;
+  return R;
+}
+
+std::optional<Mat3> InertialFrameAligner::C_n_b() const {
+  const auto R = C_n0_b0();
+  if (!R) return std::nullopt;
+  const double w = omega_ie_n_.norm();
+  const Mat3 C_n_n0 = Eigen::AngleAxisd(-w * elapsed_s_, omega_ie_n_ / w).toRotationMatrix();
+  const Mat3 C = C_n_n0 * (*R) * q_b0_b_.toRotationMatrix();
+  if (!C.allFinite()) return std::nullopt;
+  return C;
+}
+
+// Attitude 1-sigma allowed by the inertial sensor errors after T = elapsed_s() of moored
+// alignment. W = Omega_ie cos(L) (horizontal Earth rate), g = |g_n|.
+//
+// Linearise the fit about the truth: R = (I + [d x]) R_true, d = (dN, dE, dD) in n0. The
+// projected loci are q~(t) = V(t) down + H(t) west with V ~ g t^2/2 and H ~ g W t^3/6 (the
+// Earth's rotation swings gravity westward in the inertial frame: w_ie x down = W west). A
+// residual e(t) along north is explained by d x q~ = (dE V + dD H) north, so heading dD and
+// east tilt dE are the least-squares coefficients of the t^3 and t^2 shapes of the north
+// residual (after the {1, t} nuisance fit) -- OLS on {1, t, t^2, t^3}.
+//
+// Heading:
+//  * east gyro bias eps_E: the computed b0 frame tilts by eps_E t about east, which adds
+//    g eps_E t^3/6 to the north residual -- exactly the heading shape, so
+//    dD = eps_E / W (the classical gyrocompass limit, Titterton & Weston sec. 10.3.3);
+//  * ARW N_g: the tilt is a Brownian motion, the north residual its double integral times g;
+//    the best possible estimate of the rate W dD from a random walk over T has variance
+//    N_g^2 / T, so dD >= N_g / (W sqrt(T)); our OLS fit is k = 1.28 times that;
+//  * VRW N_a: the residual is an integrated Brownian motion; an optimal fit of the acceleration
+//    slope g W dD gives sqrt(12) N_a / (g W T^1.5); our fit: 5.05 N_a / (g W T^1.5);
+//  * horizontal accelerometer bias b: body-fixed, so in b0 it turns with the vertical Earth rate
+//    Omega sin L and leaves a north t^3 term: dD = (b / g) tan L;
+//  * the vertical gyro error since the start (C_b0_b at the latest sample): eps_D T, N_g sqrt(T).
+// Tilt (each of north and east):
+//  * accelerometer bias: b / g (the classical levelling limit);
+//  * VRW: 2.80 N_a / (g sqrt(T)) (OLS t^2 coefficient);
+//  * gyro drift of C_b0_b since the start, bounded by eps T + N_g sqrt(T) (conservative: the fit
+//    cancels part of it).
+// Gyro bias: the turn-on uncertainty, the bias instability and the rate random walk over T,
+// eps^2 = s_init^2 + s_instab^2 + RRW^2 T / 3; accelerometer bias likewise (s_init, s_instab).
+// The contributions are independent and added in quadrature (a 200-run Monte Carlo of the
+// moored test case agrees: ARW-only heading rms 0.073/0.055 deg at 300/600 s against 0.072/0.051
+// predicted, VRW-only 0.035/0.013 against 0.037/0.013).
+// Not included -- the wave/mooring residual, which the aligner cannot know: a horizontal
+// displacement A sin(w t + phase) along north is bounded, but the fit's t^3 weight does not vanish
+// at the window ends, so it leaks into the heading by at most about
+//   (14 A / (w T)) / (g W T^3 / 120) = 1680 A / (w g W T^4)
+// (P3 Legendre coefficient of the sinusoid against that of the heading signature; checked against
+// the perfect-sensor runs to 15 %). For A = 0.25 m at 8 s: 1.3e-4 rad at 300 s, 8e-6 rad at 600 s;
+// for slow mooring drift (A = 5 m at 60 s period) 0.02 rad at 300 s and 1.3e-3 rad at 600 s --
+// there the alignment has to run longer or the fine alignment (Kalman filter with the moored
+// position/velocity pseudo-measurements) must take over. Also not included: scale factors.
+Vec3 InertialFrameAligner::sigma_attitude_rad(const ImuNoise& imu) const {
+  const double T = std::max(elapsed_s_, 1.0);
+  const double W = std::max(omega_ie_n_.head<2>().norm(), 1e-9);
+  const double g = gravity_n_.norm();
+  const double tan_l = std::tan(position_.lat_rad);
+  const double eps = std::sqrt(imu.gyro_bias_initial_sigma_radps * imu.gyro_bias_initial_sigma_radps +
+                               imu.gyro_bias_instability_radps * imu.gyro_bias_instability_radps +
+                               imu.gyro_rrw_radps_per_sqrt_s * imu.gyro_rrw_radps_per_sqrt_s * T / 3.0);
+  const double ba = std::hypot(imu.accel_bias_initial_sigma_mps2, imu.accel_bias_instability_mps2);
+  const double ng = imu.gyro_arw_rad_per_sqrt_s;
+  const double na = imu.accel_vrw_mps_per_sqrt_s;
+  const double sT = std::sqrt(T);
+
+  const double h_bias = eps / W;
+  const double h_arw = kHeadingArwFactor * ng / (W * sT);
+  const double h_vrw = kHeadingVrwFactor * na / (g * W * T * sT);
+  const double h_acc = ba / g * std::abs(tan_l);
+  const double h_end = std::hypot(eps * T, ng * sT);
+  const double heading = std::sqrt(h_bias * h_bias + h_arw * h_arw + h_vrw * h_vrw + h_acc * h_acc +
+                                   h_end * h_end);
+
+  const double l_acc = ba / g;
+  const double l_vrw = kTiltVrwFactor * na / (g * sT);
+  const double l_gyro = eps * T + ng * sT;
+  const double level = std::sqrt(l_acc * l_acc + l_vrw * l_vrw + l_gyro * l_gyro);
+  return Vec3(level, level, heading);
+}
+
+}  // namespace nav

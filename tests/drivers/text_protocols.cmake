@@ -16,3 +16,8 @@ target_link_libraries(test_drivers_nmea PRIVATE drivers_nmea nlohmann_json::nloh
   GTest::gtest_main navd_warnings)
 gtest_discover_tests(test_drivers_nmea TEST_PREFIX "drivers_nmea.")
 target_sources(test_drivers_nmea PRIVATE "${_tp_dir}/nmea_parser_test.cpp" "${_tp_dir}/nmea_encoder_test.cpp")
+
+add_executable(test_drivers_nmea_gpsdecode "${_tp_dir}/nmea_gpsdecode_test.cpp")
+target_link_libraries(test_drivers_nmea_gpsdecode PRIVATE drivers_nmea nlohmann_json::nlohmann_json
+  GTest::gtest_main navd_warnings)
+gtest_discover_tests(test_drivers_nmea_gpsdecode TEST_PREFIX "drivers_nmea.")

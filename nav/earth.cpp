@@ -39,6 +39,22 @@ double Earth::gravity_height_gradient(double lat_rad, double h_m) const {
   return 0.5 * (up - dn);
 }
 
+Mat3 Earth::gravity_jacobian_ned(double lat_rad, double h_m) const {
+  const Radii r = radii(lat_rad);
+  const double dlat = 1.0 / (r.meridian_m + h_m);  // 1 m north
+  Mat3 J = Mat3::Zero();
+  J.col(0) = 0.5 * (gravity_n(lat_rad + dlat, h_m) - gravity_n(lat_rad - dlat, h_m));
+  J.col(2) = -0.5 * (gravity_n(lat_rad, h_m + 1.0) - gravity_n(lat_rad, h_m - 1.0));  // dr_D = -dh
+  return J;
+}
+
+Radii Earth::radii_latitude_derivative(double lat_rad) const {
+  const double s = std::sin(lat_rad), c = std::cos(lat_rad);
+  const double w2 = 1.0 - e2_ * s * s;
+  const double w = std::sqrt(w2);
+  return Radii{3.0 * a_m_ * (1.0 - e2_) * e2_ * s * c / (w2 * w2 * w), a_m_ * e2_ * s * c / (w2 * w)};
+}
+
 Vec3 Earth::omega_ie_n(double lat_rad) const {
   return Vec3(omega_ie_radps_ * std::cos(lat_rad), 0.0, -omega_ie_radps_ * std::sin(lat_rad));
 }

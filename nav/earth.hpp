@@ -37,6 +37,12 @@ class Earth {
   /// d|g_down| / dh in 1/s^2 (free-air gradient from the normal-gravity model, negative).
   double gravity_height_gradient(double lat_rad, double h_m) const;
 
+  /// d g_n / d(dr) with dr the NED position error in metres (latitude and height dependence of
+  /// normal gravity, central differences of the GeographicLib model over +-1 m).
+  Mat3 gravity_jacobian_ned(double lat_rad, double h_m) const;
+  /// d R_M / d lat and d R_N / d lat (m/rad), from the closed forms of radii().
+  Radii radii_latitude_derivative(double lat_rad) const;
+
   /// Earth rotation rate expressed in NED at latitude lat.
   Vec3 omega_ie_n(double lat_rad) const;
   /// Transport rate (rotation of NED w.r.t. Earth) for velocity v_n at (lat, h).

@@ -24,12 +24,15 @@ ErrorModelBlocks error_model_blocks(const ErrorModelPoint& p, const ErrorModelTa
   Mat3 Mie = Mat3::Zero();
   Mie(0, 0) = -W * sl / rm;
   Mie(2, 0) = -W * cl / rm;
-  // d(w_en)/d(dr): latitude (dr_N) and height (dh = -dr_D); radii's own latitude
-  // dependence is neglected (relative size e^2 * v/R, below 1e-12 1/s).
+  // d(w_en)/d(dr): latitude (dr_N, including the radii's own latitude dependence) and
+  // height (dh = -dr_D).
+  const Radii dR = earth.radii_latitude_derivative(lat);
   Mat3 Men_r = Mat3::Zero();
+  Men_r(0, 0) = -ve * dR.prime_vertical_m / (rn * rn * rm);
+  Men_r(1, 0) = vn * dR.meridian_m / (rm * rm * rm);
+  Men_r(2, 0) = (-ve / (rn * cl * cl) + ve * tl * dR.prime_vertical_m / (rn * rn)) / rm;
   Men_r(0, 2) = ve / (rn * rn);
   Men_r(1, 2) = -vn / (rm * rm);
-  Men_r(2, 0) = -ve / (rn * cl * cl * rm);
   Men_r(2, 2) = -ve * tl / (rn * rn);
   // d(w_en)/d(dv)
   Mat3 Men_v = Mat3::Zero();
@@ -42,14 +45,14 @@ ErrorModelBlocks error_model_blocks(const ErrorModelPoint& p, const ErrorModelTa
   b.rr.setZero();
   b.rr(0, 0) = -vd / rm;
   b.rr(0, 2) = vn / rm;
-  b.rr(1, 0) = ve * tl / rm;
-  b.rr(1, 1) = -(vd / rn + vn * tl / rm);
+  // East: Q = (R_N + h) cos L, dQ/dL / Q = R_N'/(R_N + h) - tan L (derivation in docs/navigation.md).
+  const double qL = dR.prime_vertical_m / rn - tl;
+  b.rr(1, 0) = -ve * qL / rm;
+  b.rr(1, 1) = vn * qL / rm - vd / rn;
   b.rr(1, 2) = ve / rn;
   b.rv.setIdentity();
   // Velocity: dv' = -[f x] phi - C dba - [(2w_ie + w_en) x] dv + [v x](2 dw_ie + dw_en) + dg
-  Mat3 G = Mat3::Zero();
-  G(2, 2) = -earth.gravity_height_gradient(lat, h);  // dg_D/d(dr_D) = -dg_D/dh (> 0)
-  b.vr = skew(v) * (2.0 * Mie + Men_r) + G;
+  b.vr = skew(v) * (2.0 * Mie + Men_r) + p.gravity_jacobian;
   b.vv = -skew(2.0 * w_ie + w_en) + skew(v) * Men_v;
   b.vphi = -skew(p.f_n_mps2);
   b.vba = -p.C_n_b;

@@ -91,7 +91,14 @@ StepStatus EskfCore::propagate(const ImuSample& s) {
   if (taus_.accel_bias_tau_s > 0) current_.accel_bias_mps2 *= std::exp(-dt / taus_.accel_bias_tau_s);
   if (gnss_bias_estimated_ && taus_.gnss_bias_tau_s > 0) current_.gnss_bias_ned_m *= std::exp(-dt / taus_.gnss_bias_tau_s);
 
-  const ErrorModelPoint point{after.position, after.v_n_mps, after.q_n_b.toRotationMatrix(), ins_.specific_force_n_mps2()};
+  // The gravity gradient changes by ~1e-3 per 10 km: refresh it only when the vehicle moved.
+  if (std::fabs(after.position.lat_rad - gravity_jacobian_at_.lat_rad) > 1e-4 ||
+      std::fabs(after.position.h_m - gravity_jacobian_at_.h_m) > 10.0) {
+    gravity_jacobian_at_ = after.position;
+    gravity_jacobian_ = Earth::wgs84().gravity_jacobian_ned(after.position.lat_rad, after.position.h_m);
+  }
+  const ErrorModelPoint point{after.position, after.v_n_mps, after.q_n_b.toRotationMatrix(), ins_.specific_force_n_mps2(),
+                              gravity_jacobian_};
   const ErrorModelBlocks blocks = error_model_blocks(point, taus_);
   multiply_F(blocks, Phi_, scratch_);
   Phi_.noalias() += dt * scratch_;

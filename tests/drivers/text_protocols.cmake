@@ -21,3 +21,12 @@ add_executable(test_drivers_nmea_gpsdecode "${_tp_dir}/nmea_gpsdecode_test.cpp")
 target_link_libraries(test_drivers_nmea_gpsdecode PRIVATE drivers_nmea nlohmann_json::nlohmann_json
   GTest::gtest_main navd_warnings)
 gtest_discover_tests(test_drivers_nmea_gpsdecode TEST_PREFIX "drivers_nmea.")
+
+if(TARGET navdecode)
+  add_executable(test_navdecode_cli "${_tp_dir}/navdecode_cli_test.cpp")
+  target_compile_definitions(test_navdecode_cli PRIVATE NAVDECODE_BIN="$<TARGET_FILE:navdecode>"
+    NAVD_GPSD_NMEA_DIR="${NAVD_GPSD_NMEA_DIR}")
+  target_link_libraries(test_navdecode_cli PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main navd_warnings)
+  add_dependencies(test_navdecode_cli navdecode)
+  gtest_discover_tests(test_navdecode_cli TEST_PREFIX "navdecode.")
+endif()

@@ -1,0 +1,18 @@
+// NMEA typed messages -> navdecode JSON (keys are a contract, see decoders.hpp).
+#pragma once
+
+#include <nlohmann/json.hpp>
+
+#include "drivers/nmea/messages.hpp"
+#include "drivers/nmea/sentence.hpp"
+
+namespace drivers::tools {
+
+/// {"type": formatter, "talker", "sentence", ...fields}; unknown contract
+/// values are null, other unknown values are omitted.
+nlohmann::json nmea_to_json(const nmea::Message& m, const nmea::Sentence& s);
+
+/// "hh:mm:ss.sss" (nanoseconds kept when not whole milliseconds).
+std::string utc_string(const nmea::TimeOfDay& t);
+
+}  // namespace drivers::tools

@@ -1,0 +1,100 @@
+// navdecode: reads a byte stream of one sensor protocol (a file or stdin) and
+// prints one JSON object per decoded message, then {"stats": {...}}.
+// Exit status: 0 for any input however broken (garbage is data, not an
+// error); 1 for an unreadable file; 2 for a protocol that is not built into
+// this binary; CLI11's codes for a bad command line.
+#include <CLI/CLI.hpp>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <iostream>
+#include <vector>
+
+#include "drivers/tools/decoders.hpp"
+
+namespace {
+
+// Every protocol navdecode documents; some may not be built yet.
+const std::vector<std::string> kKnownProtocols = {"kvh1750", "nmea",          "wl-dvl",
+                                                  "wl-dvl-serial", "pd6", "depth-prvat"};
+
+std::int64_t monotonic_ns() {
+  timespec ts{};
+  ::clock_gettime(CLOCK_MONOTONIC, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1'000'000'000LL + ts.tv_nsec;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using drivers::tools::registered_decoders;
+  CLI::App app{"navdecode: decode a sensor byte stream to JSON lines"};
+  std::vector<std::string> names = kKnownProtocols;
+  for (const auto& d : registered_decoders())
+    if (std::find(names.begin(), names.end(), d.name) == names.end()) names.push_back(d.name);
+  std::string protocol;
+  drivers::tools::DecodeOptions opt;
+  std::string input = "-";
+  std::size_t chunk = 4096;
+  app.add_option("--protocol,-p", protocol, "protocol to decode")
+      ->required()
+      ->check(CLI::IsMember(names));
+  app.add_option("--format,-f", opt.format, "frame format (kvh1750: A, B or C)")
+      ->check(CLI::IsMember({"A", "B", "C"}));
+  app.add_option("--chunk", chunk, "read size in bytes (exercises split frames)")
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20));
+  app.add_option("input", input, "input file, or - for stdin");
+  CLI11_PARSE(app, argc, argv);
+
+  const auto decoders = registered_decoders();
+  const auto it = std::find_if(decoders.begin(), decoders.end(),
+                               [&](const auto& d) { return d.name == protocol; });
+  if (it == decoders.end()) {
+    std::fprintf(stderr,
+                 "navdecode: protocol '%s' is not built into this navdecode "
+                 "(its adapter drivers/tools/decode_*.cpp is missing)\n",
+                 protocol.c_str());
+    return 2;
+  }
+  auto decoder = it->make(opt);
+  if (!decoder) return 2;
+
+  std::FILE* f = stdin;
+  if (input != "-") {
+    f = std::fopen(input.c_str(), "rb");
+    if (!f) {
+      std::fprintf(stderr, "navdecode: cannot open %s: %s\n", input.c_str(), std::strerror(errno));
+      return 1;
+    }
+  }
+  const drivers::tools::Emit emit = [](const nlohmann::json& j) {
+    std::cout << j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) << '\n';
+  };
+  std::vector<std::uint8_t> buf(chunk);
+  std::uint64_t bytes = 0;
+  bool read_error = false;
+  for (;;) {
+    const std::size_t n = std::fread(buf.data(), 1, buf.size(), f);
+    if (n > 0) {
+      bytes += n;
+      decoder->feed({buf.data(), n}, monotonic_ns(), emit);
+    }
+    if (n < buf.size()) {
+      read_error = std::ferror(f) != 0;
+      break;
+    }
+  }
+  if (f != stdin) std::fclose(f);
+  decoder->finish(emit);
+  nlohmann::json stats = decoder->stats();
+  stats["protocol"] = protocol;
+  stats["bytes"] = bytes;
+  std::cout << nlohmann::json{{"stats", stats}}.dump() << '\n';
+  if (read_error) {
+    std::fprintf(stderr, "navdecode: read error on %s\n", input.c_str());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,126 @@
+// navdecode CLI contract: keys, one JSON object per line, final stats line,
+// exit status 0 on any input (garbage included), 1 for an unreadable file,
+// non-zero for a bad command line, 2 for a protocol not built in.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <array>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <string>
+#include <sys/wait.h>
+#include <vector>
+
+#ifndef NAVDECODE_BIN
+#error "NAVDECODE_BIN must be defined"
+#endif
+
+namespace {
+
+struct Result {
+  int status = -1;
+  std::vector<nlohmann::json> lines;
+  std::string raw;
+};
+
+Result run(const std::string& args) {
+  Result r;
+  const std::string cmd = std::string("'") + NAVDECODE_BIN + "' " + args + " 2>/dev/null";
+  FILE* p = ::popen(cmd.c_str(), "r");
+  if (!p) return r;
+  std::array<char, 4096> buf{};
+  std::size_t n;
+  while ((n = std::fread(buf.data(), 1, buf.size(), p)) > 0) r.raw.append(buf.data(), n);
+  const int st = ::pclose(p);
+  r.status = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  std::size_t b = 0;
+  while (b < r.raw.size()) {
+    std::size_t e = r.raw.find('\n', b);
+    if (e == std::string::npos) e = r.raw.size();
+    r.lines.push_back(nlohmann::json::parse(r.raw.substr(b, e - b), nullptr, false));
+    b = e + 1;
+  }
+  return r;
+}
+
+std::string temp_file(const std::string& content) {
+  char path[] = "/tmp/navdecode_testXXXXXX";
+  const int fd = ::mkstemp(path);
+  FILE* f = ::fdopen(fd, "wb");
+  std::fwrite(content.data(), 1, content.size(), f);
+  std::fclose(f);
+  return path;
+}
+
+TEST(Navdecode, NmeaFixtureKeys) {
+  const Result r = run("--protocol nmea --chunk 7 '" NAVD_GPSD_NMEA_DIR "/nmea-fuzzy-cases.log'");
+  ASSERT_EQ(r.status, 0);
+  ASSERT_GE(r.lines.size(), 29u);
+  int gga = 0, rmc = 0;
+  for (std::size_t i = 0; i + 1 < r.lines.size(); ++i) {
+    const auto& j = r.lines[i];
+    ASSERT_TRUE(j.is_object());
+    ASSERT_TRUE(j.contains("type"));
+    ASSERT_TRUE(j.contains("talker"));
+    ASSERT_TRUE(j.contains("sentence"));
+    EXPECT_EQ(j["sentence"].get<std::string>().find('\r'), std::string::npos);
+    if (j["type"] == "GGA") {
+      ++gga;
+      for (const char* k : {"lat_deg", "lon_deg", "fix_quality", "alt_msl_m"}) EXPECT_TRUE(j.contains(k)) << k;
+    }
+    if (j["type"] == "RMC") {
+      ++rmc;
+      for (const char* k : {"lat_deg", "lon_deg", "valid", "speed_mps", "course_deg"})
+        EXPECT_TRUE(j.contains(k)) << k;
+    }
+  }
+  EXPECT_EQ(gga, 14);
+  EXPECT_EQ(rmc, 14);
+  const auto& s = r.lines.back();
+  ASSERT_TRUE(s.contains("stats"));
+  EXPECT_EQ(s["stats"]["good"], 28);
+  EXPECT_TRUE(s["stats"].contains("bad_checksum"));
+  EXPECT_EQ(s["stats"]["garbage"], 1);  // the '#' comment block
+}
+
+TEST(Navdecode, LatLonKeepsEveryDigit) {
+  const Result r = run("-p nmea '" NAVD_GPSD_NMEA_DIR "/nmea-fuzzy-cases.log'");
+  ASSERT_EQ(r.status, 0);
+  // 4134.49821229' N = 41.574970204833... (exact rational, shortest round trip).
+  EXPECT_DOUBLE_EQ(r.lines[0]["lat_deg"].get<double>(), 249449821229.0 / 6e9);
+}
+
+TEST(Navdecode, GarbageExitsZeroForEveryProtocol) {
+  std::mt19937 rng(7);
+  std::string junk(20000, '\0');
+  for (auto& c : junk) c = static_cast<char>(rng());
+  junk += "$GPGGA,1*00\r\n{\"type\":\"velocity\"}\n:BI,1\r\n";
+  const std::string f = temp_file(junk);
+  for (const char* p : {"nmea", "wl-dvl", "wl-dvl-serial", "pd6", "depth-prvat"}) {
+    const Result r = run(std::string("-p ") + p + " --chunk 3 " + f);
+    if (r.status == 2) continue;  // not built into this binary
+    EXPECT_EQ(r.status, 0) << p;
+    ASSERT_FALSE(r.lines.empty()) << p;
+    EXPECT_TRUE(r.lines.back().contains("stats")) << p;
+  }
+  std::remove(f.c_str());
+}
+
+TEST(Navdecode, EmptyInputAndStdin) {
+  const Result r = run("-p nmea - < /dev/null");
+  EXPECT_EQ(r.status, 0);
+  ASSERT_EQ(r.lines.size(), 1u);
+  EXPECT_EQ(r.lines[0]["stats"]["bytes"], 0);
+}
+
+TEST(Navdecode, ErrorsAreNonZero) {
+  EXPECT_EQ(run("-p nmea /nonexistent/file").status, 1);
+  EXPECT_NE(run("-p no-such-protocol /dev/null").status, 0);
+  EXPECT_NE(run("/dev/null").status, 0);  // --protocol is required
+  const Result kvh = run("-p kvh1750 /dev/null");
+  EXPECT_TRUE(kvh.status == 2 || kvh.status == 0) << kvh.status;  // 2 until decode_kvh.cpp exists
+}
+
+}  // namespace

@@ -61,6 +61,7 @@ struct Truth {
   Vec3 w_ib_b;
   Vec3 f_b;
   Vec3 v_n;
+  Vec3 w_nb_b;
 };
 
 Truth truth(const Motion& m, double t) {
@@ -79,6 +80,7 @@ Truth truth(const Motion& m, double t) {
   const Vec3 g = e.gravity_n(m.lat_rad, m.h_m - (pos.z() + m.v0_n_mps.z() * t));
   out.f_b = out.C_n_b.transpose() * (acc + 2.0 * w_ie_n.cross(vel) - g);
   out.v_n = vel;
+  out.w_nb_b = w_nb_b;
   return out;
 }
 
@@ -187,61 +189,231 @@ void print(const char* what, const Vec3& e, const Vec3& s) {
               s.y() * kRadToDeg, s.z() * kRadToDeg);
 }
 
+
+double horizontal_earth_rate(double lat_rad) {
+  return Earth::wgs84().omega_ie_radps() * std::abs(std::cos(lat_rad));
+}
+double gravity(double lat_rad) { return Earth::wgs84().gravity_n(lat_rad, 0.0).norm(); }
+
+/// Worst-case heading leak of a north displacement A sin(w t + phase) (derived in
+/// inertial_alignment.cpp): 1680 A / (w g W T^4).
+double wave_heading_bound(const Motion& m, double T) {
+  const double a = std::hypot(m.north.amp, m.east.amp);  // either can project on north at any yaw
+  const double w = std::min(m.north.w(), m.east.w());
+  return 1680.0 * a / (w * gravity(m.lat_rad) * horizontal_earth_rate(m.lat_rad) * std::pow(T, 4));
+}
+
+ImuNoise random_only(ImuNoise n) {
+  n.gyro_bias_initial_sigma_radps = n.gyro_bias_instability_radps = n.gyro_rrw_radps_per_sqrt_s = 0.0;
+  n.accel_bias_initial_sigma_mps2 = n.accel_bias_instability_mps2 = 0.0;
+  return n;
+}
+
 // ---------------------------------------------------------------------------------------------
-// Perfect sensors: what is left is numerics -- the trapezoid second integral, the two-sample
-// coning/sculling residual of the few-degree wave motion, and the tangent-plane approximation of
-// the truth (|r|/R ~ 1e-7 rad). Bound: 2e-6 rad (0.0001 deg), >100x below the FOG limits.
-TEST(InertialFrameAligner, PerfectSensorsMooredWavesAreNumericallyExact) {
-  const MooredRun r = run_moored(moored_waves(45.0, 123.0), SensorErrors::none(),
-                                 SensorErrors::spec_of_fog100_test());
-  print("perfect 300 s", r.err_300, r.sig_300);
-  print("perfect 600 s", r.err_600, r.sig_600);
-  for (int i = 0; i < 3; ++i) {
+// Perfect sensors, no motion: only numerics remain (trapezoid second integral, quaternion
+// rounding, the running sums in double). Bound 1e-8 rad, i.e. 1000x below anything physical.
+TEST(InertialFrameAligner, PerfectSensorsStaticIsNumericallyExact) {
+  Motion m;  // 45 N, yaw 123 deg, no motion
+  const MooredRun r = run_moored(m, SensorErrors::none(), SensorErrors::spec_of_fog100_test());
+  std::printf("static perfect: 300 s %.2e %.2e %.2e rad, 600 s %.2e %.2e %.2e rad\n", r.err_300.x(),
+              r.err_300.y(), r.err_300.z(), r.err_600.x(), r.err_600.y(), r.err_600.z());
+  EXPECT_LT(r.err_300.cwiseAbs().maxCoeff(), 1e-8);
+  EXPECT_LT(r.err_600.cwiseAbs().maxCoeff(), 1e-8);
+}
+
+// Perfect sensors with waves (roll 4 deg / 7 s, pitch 2 deg / 9 s, yaw 0.7 deg / 13 s, heave
+// 0.5 m, surge 0.25 m, sway 0.35 m). What is left is the wave leak of the fit, which is physics
+// of the estimator, not numerics: bounded by 1680 A / (w g W T^4) (see inertial_alignment.cpp),
+// plus 1e-6 rad of numerics (two-sample coning/sculling residual of the wave motion, tangent
+// plane of the truth |r|/R ~ 1e-7). Tilt: 2e-6 rad.
+TEST(InertialFrameAligner, PerfectSensorsMooredWavesOnlyTheBoundedWaveLeak) {
+  const Motion m = moored_waves(45.0, 123.0);
+  const MooredRun r = run_moored(m, SensorErrors::none(), SensorErrors::spec_of_fog100_test());
+  const double b300 = wave_heading_bound(m, 300.0) + 1e-6, b600 = wave_heading_bound(m, 600.0) + 1e-6;
+  std::printf("waves perfect: heading 300 s %.2e (bound %.2e), 600 s %.2e (bound %.2e) rad; tilt %.1e %.1e\n",
+              r.err_300.z(), b300, r.err_600.z(), b600, r.err_600.x(), r.err_600.y());
+  EXPECT_LT(std::abs(r.err_300.z()), b300);
+  EXPECT_LT(std::abs(r.err_600.z()), b600);
+  for (int i = 0; i < 2; ++i) {
     EXPECT_LT(std::abs(r.err_300(i)), 2e-6) << i;
     EXPECT_LT(std::abs(r.err_600(i)), 2e-6) << i;
   }
 }
 
-// FOG-100 at a mooring, 45 N, heading 123 deg, 4/2 deg roll/pitch at 7/9 s, 0.5 m heave,
-// 0.25/0.35 m surge/sway. The heading error must be what the gyrocompass physics allows:
-// within 3 sigma of the bound derived in inertial_alignment.cpp (east gyro bias / (W), ARW /
-// (W sqrt T), VRW / (g W T^1.5), ...), and the tilt within 3 sigma of accelerometer bias / g.
-// Beyond "inside the bound", check the deterministic part: with the injected biases known, the
-// heading error is -eps_E / (Omega cos L) and the tilt is (-b_E, b_N) / g, up to the random
-// (ARW, VRW) part -- this is the classical result (Titterton & Weston sec. 10.3) and shows the
-// estimator reaches it rather than being merely loose.
+// FOG-100 at a mooring, 45 N, heading 123 deg, with the waves above: gyro bias 0.005 deg/h and
+// accelerometer bias 50 ug per axis (signs from the seed), ARW 0.003 deg/sqrt(h), VRW
+// 0.02 m/s/sqrt(h). The errors must lie within 3 sigma of the bound derived in
+// inertial_alignment.cpp, which here is (heading) sqrt((eps/W)^2 + (1.28 ARW/(W sqrt T))^2 +
+// (5.05 VRW/(g W T^1.5))^2 + ...) = 0.085 deg at 300 s, 0.059 deg at 600 s, and (tilt)
+// accelerometer bias / g = 0.003 deg. The sigma is computed for a spec that describes exactly the
+// injected errors (bias 1-sigma = the per-axis magnitude).
 TEST(InertialFrameAligner, Fog100MooredWithinDerivedBound) {
   const Motion m = moored_waves(45.0, 123.0);
-  for (std::uint64_t seed : {11u, 12u, 13u}) {
-    SensorErrors err = SensorErrors::fog100(seed);
-    const ImuNoise spec = SensorErrors::spec_of_fog100_test();
-    const MooredRun r = run_moored(m, err, spec);
+  for (std::uint64_t seed : {11u, 13u, 21u, 34u}) {
+    const SensorErrors err = SensorErrors::fog100(seed);
+    const MooredRun r = run_moored(m, err, SensorErrors::spec_of_fog100_test());
     print("fog100 300 s", r.err_300, r.sig_300);
     print("fog100 600 s", r.err_600, r.sig_600);
     for (int i = 0; i < 3; ++i) {
       EXPECT_LT(std::abs(r.err_300(i)), 3.0 * r.sig_300(i)) << "seed " << seed << " axis " << i;
       EXPECT_LT(std::abs(r.err_600(i)), 3.0 * r.sig_600(i)) << "seed " << seed << " axis " << i;
     }
-    // Deterministic part (biases known here). The body is level on average; the east component
-    // of the gyro bias in NED at the mean attitude:
-    const Mat3 C_mean = dcm_from_euler(0.0, 0.0, m.yaw0_rad);
-    const Vec3 eps_n = C_mean * err.gyro_bias_radps;
-    const double W = Earth::wgs84().omega_ie_radps() * std::cos(m.lat_rad);
-    const double predicted_heading = -eps_n.y() / W;
-    const Vec3 ba_n = C_mean * err.accel_bias_mps2;
-    const double g = Earth::wgs84().gravity_n(m.lat_rad, 0.0).norm();
-    // random part of the heading at 600 s: ARW + VRW terms of the derivation (1.28, 5.05) plus
-    // the tan L accel-bias term (deterministic but left in the tolerance).
-    const double T = 600.0;
-    const double rnd_h = std::sqrt(std::pow(1.28 * err.arw / (W * std::sqrt(T)), 2) +
-                                   std::pow(5.05 * err.vrw / (g * W * std::pow(T, 1.5)), 2)) +
-                         std::abs(std::tan(m.lat_rad)) * 50e-6 * 9.80665 * std::sqrt(2.0) / g;
-    EXPECT_NEAR(r.err_600.z(), predicted_heading, 3.0 * rnd_h) << "seed " << seed;
-    EXPECT_NEAR(r.err_600.x(), -ba_n.y() / g, 1e-5) << "seed " << seed;
-    EXPECT_NEAR(r.err_600.y(), ba_n.x() / g, 1e-5) << "seed " << seed;
-    std::printf("  predicted heading %.5f deg, tilt N %.5f E %.5f deg\n", predicted_heading * kRadToDeg,
-                -ba_n.y() / g * kRadToDeg, ba_n.x() / g * kRadToDeg);
+    // the sigma is the physical one, not a loose number: heading 0.05..0.1 deg, level ~0.003 deg
+    EXPECT_LT(r.sig_600.z(), 0.07 * kDegToRad);
+    EXPECT_LT(r.sig_600.x(), 0.005 * kDegToRad);
   }
+}
+
+// Biases only (no ARW/VRW): the estimator must reach the classical limits, not just stay inside
+// a loose bound. Gyrocompass (Titterton & Weston sec. 10.3): heading error = -eps_E / (Omega cos L)
+// + tan(L) b_E / g, with eps_E, b_E the east components of the gyro and accelerometer biases (the
+// gyro-bias ramp is indistinguishable from the Earth-rate signature; a body-fixed horizontal
+// accelerometer bias is turned by the vertical Earth rate Omega sin L in the inertial frame);
+// levelling: tilt (north, east) = (-b_E, b_N) / g. Tolerances: the wave leak bound plus 20 % of
+// the tan(L) term (second-order effects of the roll/pitch on the bias projection) and the
+// end-epoch gyro drift |eps| T for the heading; |eps| T for the tilt. Both hemispheres (tan L changes sign).
+TEST(InertialFrameAligner, BiasesOnlyReachTheClassicalGyrocompassLimits) {
+  for (double lat : {45.0, -45.0}) {
+    const Motion m = moored_waves(lat, 123.0);
+    const double W = horizontal_earth_rate(m.lat_rad), g = gravity(m.lat_rad);
+    for (std::uint64_t seed : {11u, 13u, 21u, 34u}) {
+      SensorErrors err = SensorErrors::fog100(seed);
+      err.arw = err.vrw = 0.0;
+      const MooredRun r = run_moored(m, err, SensorErrors::spec_of_fog100_test());
+      const Mat3 C_mean = dcm_from_euler(0.0, 0.0, m.yaw0_rad);  // level on average
+      const Vec3 eps_n = C_mean * err.gyro_bias_radps;
+      const Vec3 ba_n = C_mean * err.accel_bias_mps2;
+      const double T = 600.0;
+      const double acc_term = std::tan(m.lat_rad) * ba_n.y() / g;
+      const double predicted = -eps_n.y() / W + acc_term;
+      const double tol_h = 0.2 * std::abs(acc_term) + wave_heading_bound(m, T) +
+                           err.gyro_bias_radps.norm() * T + 1e-6;
+      const double tol_l = err.gyro_bias_radps.norm() * T + 1e-6;
+      std::printf("bias only lat %.0f seed %llu: heading %.5f deg (predicted %.5f +- %.5f), tilt N %.5f (%.5f) E %.5f (%.5f) deg\n",
+                  lat, static_cast<unsigned long long>(seed), r.err_600.z() * kRadToDeg,
+                  predicted * kRadToDeg, tol_h * kRadToDeg, r.err_600.x() * kRadToDeg,
+                  -ba_n.y() / g * kRadToDeg, r.err_600.y() * kRadToDeg, ba_n.x() / g * kRadToDeg);
+      EXPECT_NEAR(r.err_600.z(), predicted, tol_h) << lat << " " << seed;
+      EXPECT_NEAR(r.err_600.x(), -ba_n.y() / g, tol_l) << lat << " " << seed;
+      EXPECT_NEAR(r.err_600.y(), ba_n.x() / g, tol_l) << lat << " " << seed;
+    }
+  }
+}
+
+// The random part of the derived sigma is consistent (not merely an upper bound): over 30 seeded
+// runs with ARW and VRW only, the RMS heading error is within [0.7, 1.35] of the predicted sigma
+// (the 95 % range of an RMS of 30 Gaussian samples is about [0.75, 1.25]).
+TEST(InertialFrameAligner, RandomPartOfTheSigmaIsConsistentMonteCarlo) {
+  const Motion m = moored_waves(45.0, 123.0);
+  double s300 = 0.0, s600 = 0.0;
+  Vec3 sig300 = Vec3::Zero(), sig600 = Vec3::Zero();
+  const int n = 30;
+  for (int i = 0; i < n; ++i) {
+    SensorErrors err = SensorErrors::fog100(1000 + i);
+    err.gyro_bias_radps.setZero();
+    err.accel_bias_mps2.setZero();
+    const MooredRun r = run_moored(m, err, random_only(ImuNoise::fog100()));
+    s300 += r.err_300.z() * r.err_300.z();
+    s600 += r.err_600.z() * r.err_600.z();
+    sig300 = r.sig_300;
+    sig600 = r.sig_600;
+  }
+  const double q300 = std::sqrt(s300 / n) / sig300.z(), q600 = std::sqrt(s600 / n) / sig600.z();
+  std::printf("MC heading rms / sigma: 300 s %.3f (sigma %.4f deg), 600 s %.3f (sigma %.4f deg)\n", q300,
+              sig300.z() * kRadToDeg, q600, sig600.z() * kRadToDeg);
+  EXPECT_GT(q300, 0.7);
+  EXPECT_LT(q300, 1.35);
+  EXPECT_GT(q600, 0.7);
+  EXPECT_LT(q600, 1.35);
+}
+
+// Southern hemisphere and other latitudes: the Earth-rate model (w_ie_n with negative down
+// component in the south) and the tan(L) term must be right everywhere; 70 N has a smaller
+// horizontal Earth rate, hence a larger (but still honoured) bound.
+TEST(InertialFrameAligner, SouthernHemisphereAndOtherLatitudes) {
+  for (double lat : {-45.0, -10.0, 70.0}) {
+    const Motion m = moored_waves(lat, 123.0);
+    const MooredRun p = run_moored(m, SensorErrors::none(), SensorErrors::spec_of_fog100_test());
+    EXPECT_LT(std::abs(p.err_600.z()), wave_heading_bound(m, 600.0) + 1e-6) << lat;
+    EXPECT_LT(std::abs(p.err_600.x()) + std::abs(p.err_600.y()), 4e-6) << lat;
+    const MooredRun r = run_moored(m, SensorErrors::fog100(5), SensorErrors::spec_of_fog100_test());
+    std::printf("lat %.0f: ", lat);
+    print("fog100 600 s", r.err_600, r.sig_600);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_LT(std::abs(r.err_300(i)), 3.0 * r.sig_300(i)) << lat << " axis " << i;
+      EXPECT_LT(std::abs(r.err_600(i)), 3.0 * r.sig_600(i)) << lat << " axis " << i;
+    }
+  }
+}
+
+// Heading near +-180 deg with a yaw oscillation that crosses the wrap: nothing in the method uses
+// Euler angles, so the error is as small as anywhere; the Euler yaw of the result wraps correctly.
+TEST(InertialFrameAligner, HeadingAcrossPlusMinus180) {
+  for (double yaw : {179.8, -179.8, 180.0}) {
+    const Motion m = moored_waves(45.0, yaw);
+    InertialFrameAligner al(Geodetic{m.lat_rad, 0.0, 0.0});
+    for (int k = 1; k <= 30000; ++k) al.add(exact_sample(m, k * kDt, kDt));
+    const auto C = al.C_n_b();
+    ASSERT_TRUE(C.has_value());
+    const Truth tr = truth(m, 300.0);
+    const Vec3 e = attitude_error(*C, tr.C_n_b);
+    EXPECT_LT(e.norm(), wave_heading_bound(m, 300.0) + 2e-6) << yaw;
+    const double dyaw = wrap_pi(euler_from_dcm(*C).z() - euler_from_dcm(tr.C_n_b).z());
+    EXPECT_LT(std::abs(dyaw), wave_heading_bound(m, 300.0) + 2e-6) << yaw;
+  }
+}
+
+// Refuses to solve too early, with degenerate data, and refuses non-finite or inconsistent input
+// without touching its state; never returns NaN.
+TEST(InertialFrameAligner, RefusesEarlyDegenerateAndBadInput) {
+  const Motion m = moored_waves(45.0, 123.0);
+  InertialFrameAligner al(Geodetic{m.lat_rad, 0.0, 0.0}, AlignmentConfig{}, 120.0);
+  EXPECT_FALSE(al.C_n_b().has_value());
+  int k = 1;
+  for (; k <= 11999; ++k) ASSERT_TRUE(al.add(exact_sample(m, k * kDt, kDt)));
+  EXPECT_FALSE(al.C_n_b().has_value()) << "solved before min_duration_s";
+  ASSERT_TRUE(al.add(exact_sample(m, k * kDt, kDt)));
+  ++k;
+  ASSERT_TRUE(al.C_n_b().has_value());
+  const Mat3 before = *al.C_n_b();
+  const double elapsed = al.elapsed_s();
+
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  ImuSample bad = exact_sample(m, k * kDt, kDt);
+  bad.dtheta_b_rad.x() = nan;
+  EXPECT_FALSE(al.add(bad));
+  EXPECT_EQ(al.last_reject(), InertialFrameAligner::Reject::NonFinite);
+  bad = exact_sample(m, k * kDt, kDt);
+  bad.dvel_b_mps.z() = inf;
+  EXPECT_FALSE(al.add(bad));
+  bad = exact_sample(m, k * kDt, kDt);
+  bad.dt_s = -0.01;
+  EXPECT_FALSE(al.add(bad));
+  EXPECT_EQ(al.last_reject(), InertialFrameAligner::Reject::BadInterval);
+  bad = exact_sample(m, (k - 1) * kDt, kDt);  // repeats the last time
+  EXPECT_FALSE(al.add(bad));
+  EXPECT_EQ(al.last_reject(), InertialFrameAligner::Reject::TimeNotIncreasing);
+  EXPECT_EQ(al.rejected(), 4u);
+  EXPECT_EQ(al.elapsed_s(), elapsed);
+  ASSERT_TRUE(al.C_n_b().has_value());
+  EXPECT_TRUE(al.C_n_b()->isApprox(before, 0.0)) << "a refused sample changed the state";
+
+  // a gap (lost samples) restarts: the rotation during the gap is unknown
+  EXPECT_TRUE(al.add(exact_sample(m, (k + 5) * kDt, kDt)));
+  EXPECT_EQ(al.restarts(), 1u);
+  EXPECT_NEAR(al.elapsed_s(), kDt, 1e-9);
+  EXPECT_FALSE(al.C_n_b().has_value());
+
+  // no gravity and no rotation (free-fall-like or a dead IMU): never solvable, never NaN
+  InertialFrameAligner dead(Geodetic{m.lat_rad, 0.0, 0.0});
+  for (int j = 1; j <= 30000; ++j) {
+    ImuSample s;
+    s.t = Time::from_s(j * kDt);
+    dead.add(s);
+  }
+  EXPECT_FALSE(dead.C_n_b().has_value());
+  EXPECT_TRUE(dead.sigma_attitude_rad(ImuNoise::fog100()).allFinite());
 }
 
 }  // namespace

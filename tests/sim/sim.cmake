@@ -5,6 +5,7 @@ foreach(t strapdown_reproduction_test trajectory_test sensor_noise_test scenario
     target_link_libraries(sim_${t} PRIVATE sim GTest::gtest_main navd_warnings)
     target_compile_definitions(sim_${t} PRIVATE NAVD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                                NAVSIM_EXE="$<TARGET_FILE:navsim>")
+    add_dependencies(sim_${t} navsim)  # export/run tests call the command
     gtest_discover_tests(sim_${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS sim)
   endif()
 endforeach()

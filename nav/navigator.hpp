@@ -63,6 +63,7 @@ class Navigator {
 
  private:
   void publish();
+  bool filter_running() const { return solution_.phase == AlignPhase::Fine || solution_.phase == AlignPhase::Navigating; }
   UpdateResult finish(MeasurementKind k, const UpdateResult& r);
 
   NavigatorConfig config_;

@@ -1,0 +1,233 @@
+#include "nav/navigator.hpp"
+
+#include "nav/alignment.hpp"
+#include "nav/eskf.hpp"
+
+namespace nav {
+
+const char* to_string(MeasurementKind k) {
+  switch (k) {
+    case MeasurementKind::GnssPosition: return "gnss_position";
+    case MeasurementKind::GnssVelocity: return "gnss_velocity";
+    case MeasurementKind::GnssHeading: return "gnss_heading";
+    case MeasurementKind::Dvl: return "dvl";
+    case MeasurementKind::Depth: return "depth";
+    case MeasurementKind::ZeroVelocity: return "zero_velocity";
+    case MeasurementKind::kCount: break;
+  }
+  return "?";
+}
+
+const char* to_string(UpdateStatus s) {
+  switch (s) {
+    case UpdateStatus::Accepted: return "accepted";
+    case UpdateStatus::RejectedGate: return "rejected_gate";
+    case UpdateStatus::RejectedInvalid: return "rejected_invalid";
+    case UpdateStatus::RejectedTooLate: return "rejected_too_late";
+    case UpdateStatus::RejectedFuture: return "rejected_future";
+    case UpdateStatus::RejectedNotReady: return "rejected_not_ready";
+    case UpdateStatus::RejectedUnavailable: return "rejected_unavailable";
+    case UpdateStatus::RejectedNumerical: return "rejected_numerical";
+    case UpdateStatus::kCount: break;
+  }
+  return "?";
+}
+
+const char* to_string(StepStatus s) {
+  switch (s) {
+    case StepStatus::Ok: return "ok";
+    case StepStatus::RejectedInvalid: return "rejected_invalid";
+    case StepStatus::RejectedTimeOrder: return "rejected_time_order";
+    case StepStatus::RejectedNumerical: return "rejected_numerical";
+  }
+  return "?";
+}
+
+const char* to_string(AlignPhase p) {
+  switch (p) {
+    case AlignPhase::Uninitialised: return "uninitialised";
+    case AlignPhase::Coarse: return "coarse";
+    case AlignPhase::Fine: return "fine";
+    case AlignPhase::Navigating: return "navigating";
+  }
+  return "?";
+}
+
+Navigator::Navigator(const NavigatorConfig& config, const DvlCalibration& stored)
+    : config_(config),
+      eskf_(std::make_unique<EskfCore>(config)),
+      aligner_(std::make_unique<Aligner>(config)),
+      calibration_(std::make_unique<CalibrationManager>(config.calibration, *eskf_, stored)) {}
+
+Navigator::~Navigator() = default;
+
+void Navigator::initialize(const InitialState& init) {
+  NavState s;
+  s.t = init.t;
+  s.position = init.position;
+  s.v_n_mps = init.velocity_n_mps;
+  s.q_n_b = Quat(dcm_from_euler(init.rpy_rad.x(), init.rpy_rad.y(), init.rpy_rad.z()));
+  eskf_->reset(s, init.sigma_position_ned_m, init.sigma_velocity_ned_mps, init.sigma_attitude_rad,
+               init.gyro_bias_radps, init.accel_bias_mps2);
+  aligner_->stop();
+  solution_.phase = AlignPhase::Navigating;
+  publish();
+}
+
+void Navigator::start_alignment(Time t, const Geodetic& approximate_position) {
+  aligner_->start(t, approximate_position);
+  solution_.phase = AlignPhase::Coarse;
+  solution_.t = t;
+  solution_.position = approximate_position;
+}
+
+StepStatus Navigator::propagate(const ImuSample& s) {
+  Counters& c = solution_.counters;
+  ++c.imu_samples;
+  StepStatus st = StepStatus::Ok;
+  if (solution_.phase == AlignPhase::Coarse) {
+    st = aligner_->add_imu(s);
+    if (st == StepStatus::Ok && aligner_->coarse_ready()) {
+      const Aligner::Result a = aligner_->coarse_result();
+      eskf_->reset(a.state, a.sigma_position_ned_m, a.sigma_velocity_ned_mps, a.sigma_attitude_rad, Vec3::Zero(),
+                   Vec3::Zero());
+      solution_.phase = AlignPhase::Fine;
+    }
+    solution_.t = s.t;
+  } else if (solution_.phase != AlignPhase::Uninitialised) {
+    st = eskf_->propagate(s);
+    if (st == StepStatus::Ok && solution_.phase == AlignPhase::Fine) {
+      if (aligner_->pseudo_measurement_due(s.t)) {
+        // Moored: the vessel stays near its mooring and its mean velocity is zero; the sigmas
+        // cover the wave motion (AlignmentConfig).
+        const Nominal& x = eskf_->nominal();
+        finish(MeasurementKind::ZeroVelocity,
+               eskf_->update(zero_velocity_model(x, config_.alignment.zero_velocity_sigma_mps), s.t));
+        finish(MeasurementKind::ZeroVelocity,
+               eskf_->update(position_hold_model(eskf_->nominal(), aligner_->mooring(),
+                                                 config_.alignment.moored_position_sigma_m),
+                             s.t));
+      }
+      if (aligner_->fine_done(*eskf_)) solution_.phase = AlignPhase::Navigating;
+    }
+  } else {
+    st = StepStatus::RejectedInvalid;
+  }
+  if (st != StepStatus::Ok) {
+    ++c.imu_rejected;
+    return st;
+  }
+  if (solution_.phase != AlignPhase::Coarse) publish();
+  calibration_->on_step(solution_);
+  return st;
+}
+
+UpdateResult Navigator::finish(MeasurementKind k, const UpdateResult& r) {
+  ++solution_.counters.updates[static_cast<std::size_t>(k)][static_cast<std::size_t>(r.status)];
+  calibration_->on_measurement(k, r.status, solution_.t);
+  if (r.ok()) publish();
+  return r;
+}
+
+namespace {
+UpdateResult status_only(UpdateStatus s) {
+  UpdateResult r;
+  r.status = s;
+  return r;
+}
+bool plausible(const Geodetic& g) {
+  return std::isfinite(g.lat_rad) && std::isfinite(g.lon_rad) && std::isfinite(g.h_m) &&
+         std::fabs(g.lat_rad) <= 0.5 * M_PI && std::fabs(g.lon_rad) <= 2.0 * M_PI && std::fabs(g.h_m) < 1e5;
+}
+bool positive_finite(const Vec3& v) { return v.allFinite() && (v.array() > 0.0).all(); }
+}  // namespace
+
+UpdateResult Navigator::update(const GnssPosition& m) {
+  constexpr auto kind = MeasurementKind::GnssPosition;
+  if (!plausible(m.antenna) || !positive_finite(m.sigma_ned_m)) return finish(kind, status_only(UpdateStatus::RejectedInvalid));
+  if (m.fix_quality == 0) return finish(kind, status_only(UpdateStatus::RejectedUnavailable));
+  if (solution_.phase == AlignPhase::Coarse) {
+    aligner_->add_gnss_position(m);
+    return finish(kind, status_only(UpdateStatus::RejectedNotReady));
+  }
+  if (!filter_running()) return finish(kind, status_only(UpdateStatus::RejectedNotReady));
+  UpdateStatus st;
+  const Nominal* x = eskf_->nominal_at(m.t_valid, st);
+  if (!x) return finish(kind, status_only(st));
+  return finish(kind, eskf_->update(gnss_position_model(*x, m, config_.gnss), m.t_valid));
+}
+
+UpdateResult Navigator::update(const GnssVelocity& m) {
+  constexpr auto kind = MeasurementKind::GnssVelocity;
+  if (!m.v_n_mps.allFinite() || !positive_finite(m.sigma_ned_mps) || m.v_n_mps.norm() > 100.0)
+    return finish(kind, status_only(UpdateStatus::RejectedInvalid));
+  if (solution_.phase == AlignPhase::Coarse) {
+    aligner_->add_gnss_velocity(m);
+    return finish(kind, status_only(UpdateStatus::RejectedNotReady));
+  }
+  if (!filter_running()) return finish(kind, status_only(UpdateStatus::RejectedNotReady));
+  UpdateStatus st;
+  const Nominal* x = eskf_->nominal_at(m.t_valid, st);
+  if (!x) return finish(kind, status_only(st));
+  if (m.has_vertical) return finish(kind, eskf_->update(gnss_velocity_model(*x, m, config_.gnss), m.t_valid));
+  return finish(kind, eskf_->update(gnss_velocity_horizontal_model(*x, m, config_.gnss), m.t_valid));
+}
+
+UpdateResult Navigator::update(const GnssHeading& m) {
+  constexpr auto kind = MeasurementKind::GnssHeading;
+  if (!std::isfinite(m.heading_rad) || !std::isfinite(m.sigma_rad) || m.sigma_rad <= 0 || std::fabs(m.heading_rad) > 4 * M_PI)
+    return finish(kind, status_only(UpdateStatus::RejectedInvalid));
+  if (!filter_running()) return finish(kind, status_only(UpdateStatus::RejectedNotReady));
+  UpdateStatus st;
+  const Nominal* x = eskf_->nominal_at(m.t_valid, st);
+  if (!x) return finish(kind, status_only(st));
+  return finish(kind, eskf_->update(gnss_heading_model(*x, m, config_.gnss), m.t_valid));
+}
+
+UpdateResult Navigator::update(const DvlVelocity& m) {
+  constexpr auto kind = MeasurementKind::Dvl;
+  if (!m.v_d_mps.allFinite() || (m.has_covariance && !m.cov_d.allFinite()) || m.v_d_mps.norm() > config_.dvl.max_speed_mps)
+    return finish(kind, status_only(UpdateStatus::RejectedInvalid));
+  if (!m.valid) return finish(kind, status_only(UpdateStatus::RejectedUnavailable));
+  if (!filter_running()) return finish(kind, status_only(UpdateStatus::RejectedNotReady));
+  UpdateStatus st;
+  const Nominal* x = eskf_->nominal_at(m.t_valid, st);
+  if (!x) return finish(kind, status_only(st));
+  return finish(kind, eskf_->update(dvl_model(*x, m, config_.dvl), m.t_valid));
+}
+
+UpdateResult Navigator::update(const Depth& m) {
+  constexpr auto kind = MeasurementKind::Depth;
+  if (!std::isfinite(m.depth_m) || !std::isfinite(m.sigma_m) || m.sigma_m <= 0 || m.depth_m < -50.0 || m.depth_m > 12000.0)
+    return finish(kind, status_only(UpdateStatus::RejectedInvalid));
+  if (!filter_running()) return finish(kind, status_only(UpdateStatus::RejectedNotReady));
+  UpdateStatus st;
+  const Nominal* x = eskf_->nominal_at(m.t_valid, st);
+  if (!x) return finish(kind, status_only(st));
+  return finish(kind, eskf_->update(depth_model(*x, m, config_.depth), m.t_valid));
+}
+
+void Navigator::publish() {
+  using namespace sx;
+  const Nominal& x = eskf_->nominal();
+  const StateMat& P = eskf_->P();
+  Solution& s = solution_;
+  s.t = x.nav.t;
+  s.position = x.nav.position;
+  s.velocity_n_mps = x.nav.v_n_mps;
+  s.rpy_rad = euler_from_dcm(x.nav.q_n_b.toRotationMatrix());
+  s.sigma_position_ned_m = P.diagonal().segment<3>(kPos).cwiseSqrt();
+  s.sigma_velocity_ned_mps = P.diagonal().segment<3>(kVel).cwiseSqrt();
+  s.sigma_attitude_rad = P.diagonal().segment<3>(kAtt).cwiseSqrt();
+  s.angular_rate_b_radps = eskf_->angular_rate_b_radps();
+  s.specific_force_b_mps2 = eskf_->specific_force_b_mps2();
+  s.gyro_bias_radps = x.gyro_bias_radps;
+  s.accel_bias_mps2 = x.accel_bias_mps2;
+  s.sigma_gyro_bias_radps = P.diagonal().segment<3>(kGyroBias).cwiseSqrt();
+  s.sigma_accel_bias_mps2 = P.diagonal().segment<3>(kAccelBias).cwiseSqrt();
+  s.dvl = eskf_->calibration();
+  s.gnss_bias_ned_m = x.gnss_bias_ned_m;
+  s.counters.numerical_resets = eskf_->numerical_resets();
+}
+
+}  // namespace nav

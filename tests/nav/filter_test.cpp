@@ -1,0 +1,266 @@
+// Filter behaviour: consistency (NEES / NIS against chi-square bounds over seeded runs), DVL
+// calibration converging inside its sigma, gating, refusal of NaN/inf, latency handling.
+#include <gtest/gtest.h>
+
+#include "nav/chi_square.hpp"
+#include "nav/eskf.hpp"
+#include "simple_scenario.hpp"
+
+using namespace nav;
+using namespace navtest;
+
+namespace {
+
+struct RunStats {
+  double nees_nav_sum = 0.0;   // 9-dof NEES (position, velocity, attitude) summed over checks
+  double nees_cal_sum = 0.0;   // 4-dof NEES of the DVL calibration
+  int checks = 0;
+  double nis_gnss_sum = 0.0;
+  int nis_gnss_n = 0;
+  double nis_dvl_sum = 0.0;
+  int nis_dvl_n = 0;
+  Vec3 mis_error_rad = Vec3::Zero();
+  Vec3 mis_sigma_rad = Vec3::Zero();
+};
+
+RunStats run_calibration(std::uint64_t seed, double duration_s) {
+  const SimpleScenario sc;
+  const NavigatorConfig cfg = simple_config(sc);
+  SimpleGenerator gen(sc, cfg.imu, seed);
+  Navigator nav(cfg);
+  nav.initialize(perturbed_start(gen.truth(), gen));
+  nav.calibration().start_calibration(gen.truth().t);
+  RunStats st;
+  const int steps = static_cast<int>(duration_s / sc.dt_s);
+  for (int k = 1; k <= steps; ++k) {
+    const ImuSample s = gen.step();
+    EXPECT_EQ(nav.propagate(s), StepStatus::Ok);
+    if (k % 20 == 0) {  // DVL 5 Hz
+      const UpdateResult r = nav.update(gen.dvl(cfg.dvl));
+      if (r.ok()) {
+        st.nis_dvl_sum += r.nis / r.dof;
+        ++st.nis_dvl_n;
+      }
+    }
+    if (k % 100 == 0) {  // GNSS 1 Hz
+      const UpdateResult r = nav.update(gen.gnss());
+      if (r.ok()) {
+        st.nis_gnss_sum += r.nis / r.dof;
+        ++st.nis_gnss_n;
+      }
+    }
+    if (k % 3000 == 0 && k * sc.dt_s >= 120.0) {  // every 30 s after the first two minutes
+      const EskfCore& f = nav.filter();
+      const StateMat& P = f.P();
+      const auto e = nav_error(gen.truth(), f.nominal());
+      Eigen::Matrix<double, 9, 9> Pn;
+      Pn.block<3, 3>(0, 0) = P.block<3, 3>(sx::kPos, sx::kPos);
+      Pn.block<3, 3>(0, 3) = P.block<3, 3>(sx::kPos, sx::kVel);
+      Pn.block<3, 3>(0, 6) = P.block<3, 3>(sx::kPos, sx::kAtt);
+      Pn.block<3, 3>(3, 0) = P.block<3, 3>(sx::kVel, sx::kPos);
+      Pn.block<3, 3>(3, 3) = P.block<3, 3>(sx::kVel, sx::kVel);
+      Pn.block<3, 3>(3, 6) = P.block<3, 3>(sx::kVel, sx::kAtt);
+      Pn.block<3, 3>(6, 0) = P.block<3, 3>(sx::kAtt, sx::kPos);
+      Pn.block<3, 3>(6, 3) = P.block<3, 3>(sx::kAtt, sx::kVel);
+      Pn.block<3, 3>(6, 6) = P.block<3, 3>(sx::kAtt, sx::kAtt);
+      st.nees_nav_sum += e.dot(Pn.ldlt().solve(e));
+      Eigen::Vector4d ec;
+      ec.head<3>() = sc.dvl_misalignment_rad - f.nominal().dvl_misalignment_rad;
+      ec(3) = sc.dvl_scale_factor - f.nominal().dvl_scale_factor;
+      const Eigen::Matrix4d Pc = P.block<4, 4>(sx::kDvlMis, sx::kDvlMis);
+      st.nees_cal_sum += ec.dot(Pc.ldlt().solve(ec));
+      ++st.checks;
+    }
+  }
+  st.mis_error_rad = sc.dvl_misalignment_rad - nav.solution().dvl.misalignment_rad;
+  st.mis_sigma_rad = nav.solution().dvl.sigma_misalignment_rad;
+  return st;
+}
+
+}  // namespace
+
+TEST(FilterConsistency, NeesAndNisInsideChiSquareBoundsOverSeededRuns) {
+  constexpr int kRuns = 12;
+  double nees_nav = 0, nees_cal = 0, nis_gnss = 0, nis_dvl = 0;
+  int checks = 0, n_gnss = 0, n_dvl = 0;
+  for (int run = 0; run < kRuns; ++run) {
+    const RunStats st = run_calibration(1000 + run, 600.0);
+    nees_nav += st.nees_nav_sum;
+    nees_cal += st.nees_cal_sum;
+    checks += st.checks;
+    nis_gnss += st.nis_gnss_sum;
+    n_gnss += st.nis_gnss_n;
+    nis_dvl += st.nis_dvl_sum;
+    n_dvl += st.nis_dvl_n;
+  }
+  // Average NEES per degree of freedom over kRuns independent runs: for a consistent filter
+  // kRuns * mean(NEES_k) ~ chi2(kRuns * dof) at each check. The checks within one run are
+  // correlated, so we use the bound of a single check time with kRuns samples (the widest
+  // honest one): two-sided 99 %.
+  const int dof_nav = 9 * kRuns, dof_cal = 4 * kRuns;
+  const double lo_nav = chi_square_quantile(dof_nav, 0.005) / dof_nav, hi_nav = chi_square_quantile(dof_nav, 0.995) / dof_nav;
+  const double lo_cal = chi_square_quantile(dof_cal, 0.005) / dof_cal, hi_cal = chi_square_quantile(dof_cal, 0.995) / dof_cal;
+  const double mean_nav = nees_nav / (9.0 * checks), mean_cal = nees_cal / (4.0 * checks);
+  EXPECT_GT(mean_nav, lo_nav);
+  EXPECT_LT(mean_nav, hi_nav);
+  EXPECT_GT(mean_cal, lo_cal);
+  EXPECT_LT(mean_cal, hi_cal);
+  // NIS per dof: thousands of nearly independent innovations, so the mean is tight around 1.
+  // (The gate at p = 0.9999 truncates a negligible tail.) +-10 % covers 5-sigma of the sample mean.
+  EXPECT_NEAR(nis_gnss / n_gnss, 1.0, 0.1);
+  EXPECT_NEAR(nis_dvl / n_dvl, 1.0, 0.1);
+  RecordProperty("mean_nees_nav_per_dof", std::to_string(mean_nav));
+  RecordProperty("mean_nees_cal_per_dof", std::to_string(mean_cal));
+  std::printf("NEES/dof nav %.3f [%.3f, %.3f], cal %.3f [%.3f, %.3f]; NIS/dof gnss %.3f dvl %.3f\n", mean_nav, lo_nav,
+              hi_nav, mean_cal, lo_cal, hi_cal, nis_gnss / n_gnss, nis_dvl / n_dvl);
+}
+
+TEST(FilterCalibration, MisalignmentConvergesInsideItsSigma) {
+  const RunStats st = run_calibration(7, 900.0);
+  for (int i = 0; i < 3; ++i) {
+    // 3-sigma: the filter's own claim, which the consistency test above validates.
+    EXPECT_LT(std::fabs(st.mis_error_rad[i]), 3.0 * st.mis_sigma_rad[i]) << "axis " << i;
+  }
+  // Heading and pitch misalignment are well observed on a circle with 2 m GNSS: sigma far below the
+  // 5 deg prior (a factor 20 at least).
+  EXPECT_LT(st.mis_sigma_rad.z(), 0.25 * kDegToRad);
+  EXPECT_LT(st.mis_sigma_rad.y(), 0.25 * kDegToRad);
+}
+
+namespace {
+
+struct Fixture {
+  SimpleScenario sc;
+  NavigatorConfig cfg = simple_config(sc);
+  SimpleGenerator gen{sc, cfg.imu, 42};
+  Navigator nav{cfg};
+  Fixture() {
+    nav.initialize(perturbed_start(gen.truth(), gen));
+    for (int k = 0; k < 1000; ++k) {
+      nav.propagate(gen.step());
+      if (k % 100 == 99) nav.update(gen.gnss());
+    }
+  }
+};
+
+bool same_state(const Nominal& a, const Nominal& b) {
+  return a.nav.position.lat_rad == b.nav.position.lat_rad && a.nav.position.lon_rad == b.nav.position.lon_rad &&
+         a.nav.position.h_m == b.nav.position.h_m && a.nav.v_n_mps == b.nav.v_n_mps &&
+         a.nav.q_n_b.coeffs() == b.nav.q_n_b.coeffs() && a.gyro_bias_radps == b.gyro_bias_radps;
+}
+
+}  // namespace
+
+TEST(FilterGating, RejectsPlantedOutlierAndCountsIt) {
+  Fixture f;
+  const Nominal before = f.nav.filter().nominal();
+  const StateMat P_before = f.nav.filter().P();
+  GnssPosition g = f.gen.gnss();
+  g.antenna = Earth::wgs84().displace(g.antenna, Vec3(80.0, -60.0, 0.0));  // 100 m jump, sigma 2 m
+  const UpdateResult r = f.nav.update(g);
+  EXPECT_EQ(r.status, UpdateStatus::RejectedGate);
+  EXPECT_GT(r.nis, r.gate);
+  EXPECT_NEAR(r.gate, chi_square_quantile(3, f.cfg.gate_probability), 1e-9);
+  EXPECT_TRUE(same_state(before, f.nav.filter().nominal()));
+  EXPECT_EQ(P_before, f.nav.filter().P());
+  EXPECT_EQ(f.nav.solution().counters.count(MeasurementKind::GnssPosition, UpdateStatus::RejectedGate), 1u);
+  // The next good fix is accepted again.
+  EXPECT_TRUE(f.nav.update(f.gen.gnss()).ok());
+}
+
+TEST(FilterInputs, NanAndInfAreRefusedAndLeaveTheStateUntouched) {
+  Fixture f;
+  const Nominal before = f.nav.filter().nominal();
+  const StateMat P_before = f.nav.filter().P();
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+
+  ImuSample s = f.gen.step();
+  ImuSample bad = s;
+  bad.dtheta_b_rad.y() = nan;
+  EXPECT_EQ(f.nav.propagate(bad), StepStatus::RejectedInvalid);
+  bad = s;
+  bad.dvel_b_mps.x() = inf;
+  EXPECT_EQ(f.nav.propagate(bad), StepStatus::RejectedInvalid);
+  bad = s;
+  bad.dt_s = nan;
+  EXPECT_EQ(f.nav.propagate(bad), StepStatus::RejectedInvalid);
+  bad = s;
+  bad.dtheta_b_rad.x() = 1.0;  // 100 rad/s: beyond any IMU's range
+  EXPECT_EQ(f.nav.propagate(bad), StepStatus::RejectedInvalid);
+
+  GnssPosition g = f.gen.gnss();
+  g.antenna.lat_rad = nan;
+  EXPECT_EQ(f.nav.update(g).status, UpdateStatus::RejectedInvalid);
+  g = f.gen.gnss();
+  g.antenna.lat_rad = 91.0 * kDegToRad;
+  EXPECT_EQ(f.nav.update(g).status, UpdateStatus::RejectedInvalid);
+  g = f.gen.gnss();
+  g.sigma_ned_m.x() = inf;
+  EXPECT_EQ(f.nav.update(g).status, UpdateStatus::RejectedInvalid);
+  DvlVelocity d = f.gen.dvl(f.cfg.dvl);
+  d.v_d_mps.z() = inf;
+  EXPECT_EQ(f.nav.update(d).status, UpdateStatus::RejectedInvalid);
+  d = f.gen.dvl(f.cfg.dvl);
+  d.v_d_mps.x() = 40.0;  // 40 m/s: implausible for a DVL
+  EXPECT_EQ(f.nav.update(d).status, UpdateStatus::RejectedInvalid);
+  Depth dep;
+  dep.t_valid = s.t;
+  dep.depth_m = nan;
+  EXPECT_EQ(f.nav.update(dep).status, UpdateStatus::RejectedInvalid);
+  GnssHeading h;
+  h.t_valid = s.t;
+  h.heading_rad = inf;
+  EXPECT_EQ(f.nav.update(h).status, UpdateStatus::RejectedInvalid);
+
+  EXPECT_TRUE(same_state(before, f.nav.filter().nominal()));
+  EXPECT_EQ(P_before, f.nav.filter().P());
+  EXPECT_EQ(f.nav.solution().counters.imu_rejected, 4u);
+  // And it carries on normally.
+  EXPECT_EQ(f.nav.propagate(s), StepStatus::Ok);
+}
+
+TEST(FilterTiming, LateMeasurementAppliedAtItsTimeOfValidity) {
+  // Two identical filters; A gets each GNSS fix on time, B gets the same fix 0.3 s later with
+  // its original time of validity. The solutions must agree to a small fraction of sigma.
+  SimpleScenario sc;
+  const NavigatorConfig cfg = simple_config(sc);
+  SimpleGenerator gen(sc, cfg.imu, 5);
+  const InitialState init = perturbed_start(gen.truth(), gen);
+  Navigator a(cfg), b(cfg);
+  a.initialize(init);
+  b.initialize(init);
+  std::vector<std::pair<int, GnssPosition>> pending;
+  for (int k = 1; k <= 12050; ++k) {  // the last fix (k = 12000) reaches B at k = 12030
+    const ImuSample s = gen.step();
+    a.propagate(s);
+    b.propagate(s);
+    if (k % 100 == 0 && k <= 12000) {
+      const GnssPosition g = gen.gnss();
+      EXPECT_TRUE(a.update(g).ok());
+      pending.emplace_back(k + 30, g);
+    }
+    while (!pending.empty() && pending.front().first == k) {
+      EXPECT_TRUE(b.update(pending.front().second).ok());
+      pending.erase(pending.begin());
+    }
+  }
+  const Vec3 d = Earth::wgs84().ned_from_geodetic(a.solution().position, b.solution().position);
+  EXPECT_LT(d.head<2>().norm(), 0.1 * a.solution().sigma_position_ned_m.head<2>().norm()) << d.transpose();
+  EXPECT_LT((a.solution().velocity_n_mps - b.solution().velocity_n_mps).norm(),
+            0.1 * a.solution().sigma_velocity_ned_mps.norm());
+  // Without latency compensation (applying the late fix as if it were current) the 0.3 s delay
+  // at 1.5 m/s would bias the position by ~0.45 m along track: far above the 0.1-sigma bound.
+}
+
+TEST(FilterTiming, TooLateAndFutureMeasurementsAreRejected) {
+  Fixture f;
+  GnssPosition g = f.gen.gnss();
+  g.t_valid = Time{g.t_valid.ns - 600'000'000};  // 0.6 s old > max_latency 0.5 s
+  EXPECT_EQ(f.nav.update(g).status, UpdateStatus::RejectedTooLate);
+  g = f.gen.gnss();
+  g.t_valid = Time{g.t_valid.ns + 50'000'000};  // 50 ms in the future (5 IMU intervals)
+  EXPECT_EQ(f.nav.update(g).status, UpdateStatus::RejectedFuture);
+  g = f.gen.gnss();
+  g.fix_quality = 0;
+  EXPECT_EQ(f.nav.update(g).status, UpdateStatus::RejectedUnavailable);
+}

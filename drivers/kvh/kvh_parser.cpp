@@ -13,6 +13,15 @@ void KvhParser::reset() noexcept {
   seq_.reset();
 }
 
+void KvhParser::finish(KvhSink& sink) {
+  if (framer_.buffered() > 0) {
+    stats_.bytes_skipped += framer_.buffered();
+    reject(RejectReason::bad_length, sink);
+  }
+  framer_.reset();
+  hunting_ = false;
+}
+
 void KvhParser::feed(std::span<const std::uint8_t> chunk, std::int64_t t_rx_ns, KvhSink& sink) {
   stats_.bytes_in += chunk.size();
   while (!chunk.empty()) {

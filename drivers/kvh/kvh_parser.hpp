@@ -29,6 +29,9 @@ class KvhParser {
   /// this stamp), calling `sink` for every message found.
   void feed(std::span<const std::uint8_t> chunk, std::int64_t t_rx_ns, KvhSink& sink);
 
+  /// End of stream: a buffered, incomplete frame is counted as bad_length.
+  void finish(KvhSink& sink);
+
   const KvhStats& stats() const noexcept { return stats_; }
   const KvhConfig& config() const noexcept { return framer_.config(); }
   /// Drops buffered bytes and the sequence history (e.g. after a reconnect).

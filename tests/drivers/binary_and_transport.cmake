@@ -21,3 +21,13 @@ if(TARGET drivers_pps)
   target_link_libraries(test_drivers_pps PRIVATE drivers_pps GTest::gtest_main navd_warnings)
   gtest_discover_tests(test_drivers_pps TEST_PREFIX "pps." DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 30)
 endif()
+
+if(TARGET navdecode AND TARGET drivers_kvh)
+  find_package(nlohmann_json 3 REQUIRED)
+  add_executable(test_navdecode_kvh ${CMAKE_CURRENT_LIST_DIR}/navdecode_kvh_test.cpp)
+  target_compile_definitions(test_navdecode_kvh PRIVATE NAVDECODE_BIN="$<TARGET_FILE:navdecode>")
+  target_link_libraries(test_navdecode_kvh PRIVATE drivers_kvh nlohmann_json::nlohmann_json GTest::gtest_main
+                        navd_warnings)
+  add_dependencies(test_navdecode_kvh navdecode)
+  gtest_discover_tests(test_navdecode_kvh TEST_PREFIX "navdecode_kvh." DISCOVERY_TIMEOUT 30 PROPERTIES TIMEOUT 30)
+endif()

@@ -1,0 +1,138 @@
+// Calibration manager: modes, preconditions with reasons, convergence decision, accept/reject
+// that never lose the stored calibration, pause on lost aiding.
+#include <gtest/gtest.h>
+
+#include "nav/eskf.hpp"
+#include "simple_scenario.hpp"
+
+using namespace nav;
+using namespace navtest;
+
+namespace {
+
+struct Rig {
+  SimpleScenario sc;
+  NavigatorConfig cfg;
+  SimpleGenerator gen;
+  Navigator nav;
+  int k = 0;
+  explicit Rig(const DvlCalibration& stored = {}, std::uint64_t seed = 11)
+      : cfg(make_cfg()), gen(sc, cfg.imu, seed), nav(cfg, stored) {
+    nav.initialize(perturbed_start(gen.truth(), gen));
+  }
+  NavigatorConfig make_cfg() {
+    NavigatorConfig c = simple_config(sc);
+    c.calibration.stable_window_s = 60.0;
+    return c;
+  }
+  /// Runs for duration_s with DVL at 5 Hz and GNSS at 1 Hz (unless disabled).
+  void run(double duration_s, bool gnss = true, bool dvl = true) {
+    const int n = static_cast<int>(duration_s / sc.dt_s);
+    for (int i = 0; i < n; ++i) {
+      ++k;
+      nav.propagate(gen.step());
+      if (dvl && k % 20 == 0) nav.update(gen.dvl(cfg.dvl));
+      if (gnss && k % 100 == 0) nav.update(gen.gnss());
+    }
+  }
+};
+
+DvlCalibration stored_cal() {
+  DvlCalibration c;
+  c.misalignment_rad = Vec3(0.1, 0.2, 0.3) * kDegToRad;
+  c.scale_factor = 0.01;
+  c.sigma_misalignment_rad = Vec3::Constant(0.1 * kDegToRad);
+  c.sigma_scale_factor = 0.001;
+  return c;
+}
+
+}  // namespace
+
+TEST(CalibrationManager, NavigateModeHoldsTheStoredCalibration) {
+  Rig rig(stored_cal());
+  rig.run(120.0);
+  const DvlCalibration now = rig.nav.solution().dvl;
+  EXPECT_EQ(rig.nav.calibration().mode(), CalibrationMode::Navigate);
+  // Consider states: DVL updates use but never move them, and their sigma stays as stored.
+  EXPECT_EQ(now.misalignment_rad, stored_cal().misalignment_rad);
+  EXPECT_EQ(now.scale_factor, stored_cal().scale_factor);
+  EXPECT_NEAR(now.sigma_misalignment_rad.z(), stored_cal().sigma_misalignment_rad.z(), 1e-12);
+}
+
+TEST(CalibrationManager, WaitsWithAReasonThenCollectsThenConverges) {
+  Rig rig(stored_cal());
+  CalibrationManager& cm = rig.nav.calibration();
+  cm.start_calibration(rig.nav.solution().t);
+  EXPECT_EQ(cm.status().state, CalibrationState::WaitingForPreconditions);
+  rig.run(5.0, /*gnss=*/false);
+  EXPECT_EQ(cm.status().state, CalibrationState::WaitingForPreconditions);
+  EXPECT_EQ(cm.status().reason, CalibrationReason::NoGnss);
+  EXPECT_TRUE(cm.status().paused);
+  rig.run(5.0, true, /*dvl=*/false);
+  EXPECT_EQ(cm.status().reason, CalibrationReason::NoBottomLock);
+  rig.run(60.0);
+  EXPECT_EQ(cm.status().state, CalibrationState::Collecting);
+  EXPECT_FALSE(cm.status().paused);
+  EXPECT_LT(cm.status().progress, 1.0);  // never 100 % before success
+  rig.run(900.0);
+  const CalibrationStatus& st = cm.status();
+  EXPECT_EQ(st.state, CalibrationState::Converged) << to_string(st.reason);
+  EXPECT_GT(st.convergence_time_s, 0.0);
+  EXPECT_EQ(st.progress, 1.0);
+  EXPECT_GT(st.manoeuvre.loops, 2.5);  // 970 s of a 300 s circle
+  EXPECT_GT(st.manoeuvre.distance_m, 1300.0);
+  EXPECT_GT(st.params[kGamma].information_ratio, 20.0);
+  // The stored calibration is untouched until accepted.
+  EXPECT_EQ(cm.stored().misalignment_rad, stored_cal().misalignment_rad);
+}
+
+TEST(CalibrationManager, AcceptFoldsEstimateRejectRestores) {
+  Rig rig(stored_cal());
+  CalibrationManager& cm = rig.nav.calibration();
+  cm.start_calibration(rig.nav.solution().t);
+  rig.run(60.0);
+  // Not converged yet: accept is refused and nothing changes.
+  const AcceptResult early = cm.accept();
+  EXPECT_FALSE(early.ok);
+  EXPECT_EQ(cm.stored().misalignment_rad, stored_cal().misalignment_rad);
+  EXPECT_EQ(cm.mode(), CalibrationMode::Calibrate);
+  // Reject restores the stored calibration into the filter.
+  cm.reject();
+  EXPECT_EQ(cm.mode(), CalibrationMode::Navigate);
+  EXPECT_EQ(rig.nav.filter().calibration().misalignment_rad, stored_cal().misalignment_rad);
+  // Calibrate again to convergence, accept all but roll.
+  cm.start_calibration(rig.nav.solution().t);
+  rig.run(1000.0);
+  ASSERT_EQ(cm.status().state, CalibrationState::Converged) << to_string(cm.status().reason);
+  const DvlCalibration est = rig.nav.filter().calibration();
+  const AcceptResult r = cm.accept({false, true, true, true});
+  ASSERT_TRUE(r.ok) << r.reason;
+  EXPECT_EQ(cm.stored().misalignment_rad.x(), stored_cal().misalignment_rad.x());  // old roll kept
+  EXPECT_EQ(cm.stored().misalignment_rad.z(), est.misalignment_rad.z());
+  EXPECT_EQ(cm.stored().scale_factor, est.scale_factor);
+  EXPECT_EQ(r.old_calibration.misalignment_rad, stored_cal().misalignment_rad);
+  EXPECT_EQ(cm.mode(), CalibrationMode::Navigate);
+  // The accepted heading misalignment is the truth within 3 sigma.
+  EXPECT_LT(std::fabs(cm.stored().misalignment_rad.z() - rig.sc.dvl_misalignment_rad.z()),
+            3.0 * cm.stored().sigma_misalignment_rad.z());
+}
+
+TEST(CalibrationManager, LostGnssPausesEstimationAndFreshFixIsDistrusted) {
+  Rig rig;
+  CalibrationManager& cm = rig.nav.calibration();
+  cm.start_calibration(rig.nav.solution().t);
+  rig.run(120.0);
+  ASSERT_FALSE(cm.status().paused);
+  rig.run(10.0, /*gnss=*/false);
+  EXPECT_TRUE(cm.status().paused);
+  EXPECT_EQ(cm.status().reason, CalibrationReason::NoGnss);
+  const DvlCalibration frozen = rig.nav.filter().calibration();
+  rig.run(20.0, false);
+  // Held as consider states while paused: DVL updates do not move them.
+  EXPECT_EQ(rig.nav.filter().calibration().misalignment_rad, frozen.misalignment_rad);
+  rig.run(5.0);
+  EXPECT_EQ(cm.status().reason, CalibrationReason::GnssReacquiring);
+  rig.run(40.0);
+  EXPECT_FALSE(cm.status().paused);
+  EXPECT_EQ(cm.status().manoeuvre.gaps, 1);
+}

@@ -28,6 +28,13 @@ bool plausible(double increment, double dt_s, double max_rate) {
 
 }  // namespace
 
+const char* kvh_config_error(const KvhConfig& cfg) noexcept {
+  if (!(cfg.data_rate_hz > 0.0 && cfg.data_rate_hz <= 10000.0)) return "data_rate_hz must be in (0, 10000]";
+  if (!(cfg.max_rate_radps > 0.0)) return "max_rate_radps must be > 0";
+  if (!(cfg.max_accel_mps2 > 0.0)) return "max_accel_mps2 must be > 0";
+  return nullptr;
+}
+
 std::optional<RejectReason> kvh_to_si(const KvhRawFrame& raw, const KvhConfig& cfg, KvhSample& out) noexcept {
   if (raw.seq > 127) return RejectReason::malformed;
   const double dt = nominal_dt(cfg);

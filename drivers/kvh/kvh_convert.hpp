@@ -12,7 +12,12 @@ namespace drivers {
 /// Fills `out` (except t_rx_ns and lost_before). Returns a reason when the frame
 /// must be rejected: a valid-flagged axis that is NaN/inf or beyond the limits.
 /// Axes flagged invalid by the status byte are zeroed and not checked.
+/// Status bits 3 and 7 are documented as always 0; a set bit is kept in
+/// raw.status but does not reject the sample (later firmware may use them).
 std::optional<RejectReason> kvh_to_si(const KvhRawFrame& raw, const KvhConfig& cfg, KvhSample& out) noexcept;
+
+/// Start-up check of a configuration; returns the reason it is unusable, or nullptr.
+const char* kvh_config_error(const KvhConfig& cfg) noexcept;
 
 /// Inverse of kvh_to_si for the encoder/simulator: SI increments over one
 /// nominal period -> wire values in the configured units.

@@ -458,3 +458,27 @@ TEST(KvhFramerContract, ConsumesWithinSpanAndAlwaysProgresses) {
     }
   }
 }
+
+TEST(KvhParserFinish, TruncatedTailIsBadLength) {
+  auto s = encode(make_raw(KvhFormat::A, 1));
+  const auto second = encode(make_raw(KvhFormat::A, 2));
+  kvh_test::append(s, std::span(second).first(20));
+  KvhParser p;
+  RecordingSink sink;
+  p.feed(s, 0, sink);
+  p.finish(sink);
+  EXPECT_EQ(sink.samples.size(), 1u);
+  EXPECT_EQ(p.stats().rejects.count(RejectReason::bad_length), 1u);
+  p.finish(sink);  // nothing left: not counted twice
+  EXPECT_EQ(p.stats().rejects.count(RejectReason::bad_length), 1u);
+}
+
+TEST(KvhConfigCheck, RejectsUnusableSettings) {
+  KvhConfig c;
+  EXPECT_EQ(kvh_config_error(c), nullptr);
+  c.data_rate_hz = 0.0;
+  EXPECT_NE(kvh_config_error(c), nullptr);
+  c = {};
+  c.max_rate_radps = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_NE(kvh_config_error(c), nullptr);
+}

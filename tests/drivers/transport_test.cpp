@@ -330,3 +330,20 @@ TEST(UdpReceiverTransport, BadBindAddressIsRetriedNotFatal) {
   EXPECT_EQ(udp->local_port(), 0);
   udp->stop();
 }
+
+TEST(UdpReceiverTransport, InjectedClockStampsEachChunkOnce) {
+  asio::io_context io;
+  int clock_calls = 0;
+  std::vector<MonoTimeNs> stamps;
+  TransportHooks h;
+  h.clock = [&] { return 1000 + clock_calls++; };
+  h.sink = [&](const RxChunk& c) { stamps.push_back(c.t_rx_ns); };
+  auto udp = std::make_shared<UdpReceiverTransport>(io, UdpReceiverOptions{"udp", "127.0.0.1", 0, kFastBackoff}, h);
+  udp->start();
+  asio::ip::udp::socket tx(io, asio::ip::udp::v4());
+  const asio::ip::udp::endpoint to(asio::ip::make_address("127.0.0.1"), udp->local_port());
+  for (int i = 0; i < 3; ++i) tx.send_to(asio::buffer("abc", 3), to);
+  ASSERT_TRUE(run_until(io, [&] { return stamps.size() >= 3; }, 5s));
+  EXPECT_EQ(stamps, (std::vector<MonoTimeNs>{1000, 1001, 1002}));  // one clock read per completion
+  udp->stop();
+}

@@ -52,6 +52,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   sink.cfg = cfg;
   for (std::size_t i = 0; i < in.size(); i += chunk)
     parser.feed(in.subspan(i, std::min(chunk, in.size() - i)), static_cast<std::int64_t>(i), sink);
-  if (parser.stats().bytes_in != in.size()) std::abort();
+  parser.finish(sink);
+  const auto& st = parser.stats();
+  if (st.bytes_in != in.size() || st.bytes_skipped > st.bytes_in) std::abort();
   return 0;
 }

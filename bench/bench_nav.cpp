@@ -1,0 +1,140 @@
+// Cost of the navigation core per IMU sample and per update (Google Benchmark).
+// Run: build/bench/bench_nav --benchmark_min_time=2
+#include <benchmark/benchmark.h>
+
+#include <vector>
+
+#include "nav/eskf.hpp"
+#include "simple_scenario.hpp"
+
+using namespace nav;
+using namespace navtest;
+
+namespace {
+
+struct Recorded {
+  std::vector<ImuSample> imu;
+  std::vector<GnssPosition> gnss;
+  std::vector<DvlVelocity> dvl;
+  InitialState init;
+  NavigatorConfig cfg;
+};
+
+/// Pre-generates sensor data so the benchmark times the filter only.
+const Recorded& recorded() {
+  static const Recorded r = [] {
+    Recorded out;
+    SimpleScenario sc;
+    out.cfg = simple_config(sc);
+    SimpleGenerator gen(sc, out.cfg.imu, 1);
+    out.init = perturbed_start(gen.truth(), gen);
+    for (int k = 1; k <= 60000; ++k) {
+      out.imu.push_back(gen.step());
+      if (k % 20 == 0) out.dvl.push_back(gen.dvl(out.cfg.dvl));
+      if (k % 100 == 0) out.gnss.push_back(gen.gnss());
+    }
+    return out;
+  }();
+  return r;
+}
+
+void BM_MechanizationOnly(benchmark::State& state) {
+  const Recorded& r = recorded();
+  Strapdown ins;
+  NavState s0;
+  s0.position = r.init.position;
+  ins.reset(s0);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const ImuSample& s = r.imu[i];
+    ins.step(s.t, Increments{s.dt_s, s.dtheta_b_rad, s.dvel_b_mps});
+    benchmark::DoNotOptimize(ins.state());
+    if (++i == r.imu.size()) {
+      i = 0;
+      ins.reset(s0);
+    }
+  }
+}
+BENCHMARK(BM_MechanizationOnly);
+
+/// Mechanization + covariance propagation (F applied block-sparsely every sample, P formed
+/// every covariance_interval_s), no updates.
+void BM_PropagateStep(benchmark::State& state) {
+  const Recorded& r = recorded();
+  NavigatorConfig cfg = r.cfg;
+  cfg.covariance_interval_s = static_cast<double>(state.range(0)) / 1000.0;
+  Navigator nav(cfg);
+  nav.initialize(r.init);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(nav.propagate(r.imu[i]));
+    if (++i == r.imu.size()) {
+      state.PauseTiming();
+      i = 0;
+      nav.initialize(r.init);
+      state.ResumeTiming();
+    }
+  }
+  state.SetLabel("P every " + std::to_string(state.range(0)) + " ms");
+}
+BENCHMARK(BM_PropagateStep)->Arg(10)->Arg(50)->Arg(100);
+
+/// The full filter at 100 Hz: every IMU sample, DVL at 5 Hz, GNSS at 1 Hz, calibrate mode.
+/// Time per IMU sample (all updates amortized).
+void BM_FullFilterPerImuSample(benchmark::State& state) {
+  const Recorded& r = recorded();
+  Navigator nav(r.cfg);
+  nav.initialize(r.init);
+  nav.calibration().start_calibration(r.init.t);
+  std::size_t i = 0;
+  for (auto _ : state) {
+    nav.propagate(r.imu[i]);
+    const std::size_t k = i + 1;
+    if (k % 20 == 0) nav.update(r.dvl[k / 20 - 1]);
+    if (k % 100 == 0) nav.update(r.gnss[k / 100 - 1]);
+    benchmark::DoNotOptimize(nav.solution());
+    if (++i == r.imu.size()) {
+      state.PauseTiming();
+      i = 0;
+      nav.initialize(r.init);
+      nav.calibration().start_calibration(r.init.t);
+      state.ResumeTiming();
+    }
+  }
+  state.counters["realtime_x"] = benchmark::Counter(0.01 * static_cast<double>(state.iterations()),
+                                                    benchmark::Counter::kIsRate);
+}
+BENCHMARK(BM_FullFilterPerImuSample);
+
+template <class M>
+void run_update(benchmark::State& state, const std::vector<M>& ms, int every) {
+  const Recorded& r = recorded();
+  Navigator nav(r.cfg);
+  nav.initialize(r.init);
+  nav.calibration().start_calibration(r.init.t);
+  // Bring the filter to the first measurement's time, then time repeated updates there
+  // (each one a full gate + Joseph update; the state moves a little each time, which is fine).
+  for (int k = 0; k < every; ++k) nav.propagate(r.imu[static_cast<std::size_t>(k)]);
+  for (auto _ : state) benchmark::DoNotOptimize(nav.update(ms[0]));
+}
+void BM_UpdateGnssPosition(benchmark::State& s) { run_update(s, recorded().gnss, 100); }
+void BM_UpdateDvl(benchmark::State& s) { run_update(s, recorded().dvl, 20); }
+BENCHMARK(BM_UpdateGnssPosition);
+BENCHMARK(BM_UpdateDvl);
+
+void BM_UpdateDepth(benchmark::State& state) {
+  const Recorded& r = recorded();
+  Navigator nav(r.cfg);
+  nav.initialize(r.init);
+  for (int k = 0; k < 10; ++k) nav.propagate(r.imu[static_cast<std::size_t>(k)]);
+  Depth d;
+  d.t_valid = r.imu[9].t;
+  d.depth_m = -r.init.position.h_m;
+  d.sigma_m = 0.1;
+  for (auto _ : state) benchmark::DoNotOptimize(nav.update(d));
+}
+BENCHMARK(BM_UpdateDepth);
+
+}  // namespace
+
+BENCHMARK_MAIN();

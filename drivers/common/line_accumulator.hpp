@@ -10,6 +10,8 @@
 //   inside a line abandons the partial line (reported as garbage) and begins a
 //   new one there -- how a receiver that truncates a sentence mid-way and
 //   starts the next one is resynchronised.
+// - Optionally (cr_terminates) a lone CR ends a line too; the LF of a CR LF
+//   pair then reads as an empty line and is skipped.
 // - A line longer than Capacity is reported once as bad_length, and the rest
 //   of it is skipped up to the next LF (or start character if restarting).
 // - Works on arbitrary chunk boundaries, never allocates, never reads outside
@@ -30,6 +32,7 @@ namespace drivers {
 struct LineOptions {
   std::string_view start_chars{};  ///< empty: any non-CR/LF byte starts a line
   bool restart_on_start = false;   ///< a start char inside a line starts anew
+  bool cr_terminates = false;      ///< a lone CR also ends a line (Water Linked serial)
 };
 
 template <std::size_t Capacity>
@@ -41,6 +44,7 @@ class LineAccumulator {
     for (char c : opt.start_chars) is_start_[static_cast<unsigned char>(c)] = true;
     any_start_ = opt.start_chars.empty();
     restart_ = opt.restart_on_start && !any_start_;
+    cr_ends_ = opt.cr_terminates;
   }
 
   /// One framing step over `in`. Returns good when line() holds a complete
@@ -70,7 +74,7 @@ class LineAccumulator {
           ++i;
           break;
         case State::in_line: {
-          if (b == '\n') {
+          if (b == '\n' || (cr_ends_ && b == '\r')) {
             ++i;
             while (len_ > 0 && buf_[len_ - 1] == '\r') --len_;
             state_ = State::complete;
@@ -91,7 +95,7 @@ class LineAccumulator {
           break;
         }
         case State::skipping:
-          if (b == '\n') { state_ = State::hunting; ++i; break; }
+          if (b == '\n' || (cr_ends_ && b == '\r')) { state_ = State::hunting; ++i; break; }
           if (restart_ && is_start_[b]) { state_ = State::hunting; break; }
           ++i;
           break;
@@ -142,6 +146,7 @@ class LineAccumulator {
   State state_ = State::hunting;
   bool any_start_ = true;
   bool restart_ = false;
+  bool cr_ends_ = false;
   bool skipped_ = false;
 };
 

@@ -30,3 +30,7 @@ if(TARGET navdecode)
   add_dependencies(test_navdecode_cli navdecode)
   gtest_discover_tests(test_navdecode_cli TEST_PREFIX "navdecode.")
 endif()
+
+add_executable(test_drivers_dvl "${_tp_dir}/dvl_test.cpp")
+target_link_libraries(test_drivers_dvl PRIVATE drivers_dvl GTest::gtest_main navd_warnings)
+gtest_discover_tests(test_drivers_dvl TEST_PREFIX "drivers_dvl.")

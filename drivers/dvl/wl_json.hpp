@@ -1,0 +1,81 @@
+// Water Linked DVL-A50/A125 TCP JSON protocol (json_v3.1 / json_v3.2).
+// Source: Water Linked "DVL A50/A125 TCP JSON API" documentation (TCP server
+// on port 16171; one JSON object per line, newline-delimited).
+// Quirks:
+//   - reports are "velocity" (also "velocity_water" in water tracking),
+//     "position_local" (the DVL's own dead reckoning: recognised, ignored),
+//     and "response" (command replies);
+//   - velocity_valid=false reports still carry numbers (altitude -1 etc.):
+//     they are passed on with valid=false; altitude < 0 becomes "absent";
+//   - implausible values (|v| > kMaxDvlSpeedMps on a valid report, negative
+//     covariance diagonal, fom < 0) are rejected with implausible_value.
+// Parsing uses nlohmann-json's SAX interface (no DOM is built). Deviation
+// from "never allocates per message": nlohmann's lexer keeps a std::string
+// token buffer per parse call, which allocates for strings/keys longer than
+// the small-string buffer (e.g. "time_of_validity"). The line buffer and
+// the message itself are fixed-size.
+#pragma once
+
+#include <span>
+#include <string>
+
+#include "drivers/common/line_accumulator.hpp"
+#include "drivers/common/reject_counters.hpp"
+#include "drivers/dvl/wl_messages.hpp"
+
+namespace drivers::dvl {
+
+inline constexpr std::size_t kWlMaxLine = 4096;
+
+class WlJsonParser {
+ public:
+  WlJsonParser() noexcept;
+
+  /// One framing step; on good, message() holds the decoded report.
+  FrameResult step(std::span<const std::uint8_t> in, MonoTimeNs t_rx_ns) noexcept;
+
+  template <class F>
+  void feed(const RxChunk& chunk, F&& on_message) {
+    auto in = chunk.bytes;
+    while (!in.empty()) {
+      const FrameResult r = step(in, chunk.t_rx_ns);
+      in = in.subspan(r.consumed);
+      if (r.status == FrameStatus::good) on_message(message_, lines_.line());
+    }
+  }
+  void finish() noexcept;
+
+  const WlMessage& message() const noexcept { return message_; }
+  const RejectCounters& counters() const noexcept { return counters_; }
+
+ private:
+  LineAccumulator<kWlMaxLine> lines_;
+  WlMessage message_;
+  RejectCounters counters_;
+};
+
+/// Decodes one JSON line. Returns none, malformed, implausible_value or
+/// unknown_sentence (a well-formed object of another "type").
+RejectReason decode_wl_json(std::string_view line, MonoTimeNs t_rx_ns, WlMessage& out) noexcept;
+
+// ---- command encoders (each returns one line, '\n'-terminated) -----------
+
+struct WlConfig {  ///< set_config parameters; only the set ones are sent
+  std::optional<double> speed_of_sound_mps;
+  std::optional<double> mounting_rotation_offset_deg;
+  std::optional<bool> acoustic_enabled;
+  std::optional<bool> dark_mode_enabled;
+  std::optional<std::string> range_mode;  ///< "auto", "wt", or a range spec
+  std::optional<bool> periodic_cycling_enabled;
+};
+
+std::string encode_wl_get_config();
+std::string encode_wl_set_config(const WlConfig& c);
+std::string encode_wl_trigger_ping();
+std::string encode_wl_reset_dead_reckoning();
+std::string encode_wl_calibrate_gyro();
+
+/// A "velocity" report as the DVL sends it (simulator, tests).
+std::string encode_wl_velocity(const WlVelocity& v);
+
+}  // namespace drivers::dvl

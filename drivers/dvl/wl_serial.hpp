@@ -1,0 +1,63 @@
+// Water Linked DVL-A50/A125 serial protocol (serial protocol 2.6.x/2.7.x).
+// Source: Water Linked "DVL A50/A125 serial protocol" documentation.
+// 115200 8N1. Packets start with 'w', then direction ('r' from the DVL, 'c'
+// to it), a command letter, ",options", "*xx" and end with LF, CR LF or a lone
+// CR. Checksum: CRC-8 (poly 0x07, init 0, no reflection, no xorout; check
+// 0xF4) over every byte before '*', two lower-case hex digits (we accept
+// either case on input, always write lower case).
+// Decoded: wrz (velocity), wrs (water-track velocity, no altitude field), wru
+// (one transducer), wrp (dead reckoning: recognised, ignored), wra / wrn /
+// wr? / wr! (ack / nak / malformed / bad checksum replies). Covariance is 9
+// values separated by ';'. A missing checksum is rejected (the DVL always
+// sends one).
+#pragma once
+
+#include <span>
+#include <string>
+
+#include "drivers/common/line_accumulator.hpp"
+#include "drivers/common/reject_counters.hpp"
+#include "drivers/dvl/wl_messages.hpp"
+#include "drivers/dvl/wl_json.hpp"
+
+namespace drivers::dvl {
+
+inline constexpr std::size_t kWlSerialMaxLine = 512;
+
+class WlSerialParser {
+ public:
+  WlSerialParser() noexcept;
+  FrameResult step(std::span<const std::uint8_t> in, MonoTimeNs t_rx_ns) noexcept;
+
+  template <class F>
+  void feed(const RxChunk& chunk, F&& on_message) {
+    auto in = chunk.bytes;
+    while (!in.empty()) {
+      const FrameResult r = step(in, chunk.t_rx_ns);
+      in = in.subspan(r.consumed);
+      if (r.status == FrameStatus::good) on_message(message_, lines_.line());
+    }
+  }
+  void finish() noexcept;
+
+  const WlMessage& message() const noexcept { return message_; }
+  const RejectCounters& counters() const noexcept { return counters_; }
+
+ private:
+  LineAccumulator<kWlSerialMaxLine> lines_;
+  WlMessage message_;
+  RejectCounters counters_;
+};
+
+/// Decodes one line (without line end).
+RejectReason decode_wl_serial(std::string_view line, MonoTimeNs t_rx_ns, WlMessage& out) noexcept;
+
+/// Appends "*xx\r\n" (CRC-8, lower case) to `body` (e.g. "wcx").
+std::string wl_serial_frame(std::string_view body);
+std::string encode_wl_serial_trigger_ping();                  ///< wcx
+std::string encode_wl_serial_get_config();                    ///< wcc
+std::string encode_wl_serial_set_config(const WlConfig& c);   ///< wcs,...
+/// A wrz report as the DVL sends it (simulator, tests).
+std::string encode_wl_serial_velocity(const WlVelocity& v);
+
+}  // namespace drivers::dvl

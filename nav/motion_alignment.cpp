@@ -82,9 +82,10 @@ void MotionAligner::open_window(const Snapshot& s, const Vec3& v_ant, double sig
   t_prev_gnss_ = s.t;
   vertical_ = true;
   const double speed = v_ant.head<2>().norm();
-  sum_x_a_ = s.q_a_b * Vec3::UnitX();
-  sum_s_n_ = Vec3(v_ant.x() / speed, v_ant.y() / speed, 0.0);
-  sum_ts_n_ = Vec3::Zero();
+  sum_x_a_ = speed * (s.q_a_b * Vec3::UnitX());
+  sum_v_n_ = Vec3(v_ant.x(), v_ant.y(), 0.0);
+  sum_tv_n_ = Vec3::Zero();
+  sum_u_n_ = sum_v_n_ / speed;
   int_v_n_ = Vec3::Zero();
   sum_speed_ = speed;
   max_sigma_ = sigma;
@@ -117,7 +118,7 @@ bool MotionAligner::add_gnss_velocity(Time t_valid, const Vec3& v_in, double sig
     return true;
   }
   const Vec3 s_n(v.x() / speed, v.y() / speed, 0.0);
-  if (open_ && std::acos(std::clamp(sum_s_n_.normalized().dot(s_n), -1.0, 1.0)) >
+  if (open_ && std::acos(std::clamp(sum_u_n_.normalized().dot(s_n), -1.0, 1.0)) >
                    opt_.max_course_spread_rad) {
     ++restarts_;
     open_ = false;
@@ -133,9 +134,10 @@ bool MotionAligner::add_gnss_velocity(Time t_valid, const Vec3& v_in, double sig
     return false;
   }
   int_v_n_ += 0.5 * (v_prev_ + v) * dt;
-  sum_x_a_ += snap->q_a_b * Vec3::UnitX();
-  sum_s_n_ += s_n;
-  sum_ts_n_ += seconds_between(start_.t, snap->t) * s_n;
+  sum_x_a_ += speed * (snap->q_a_b * Vec3::UnitX());
+  sum_v_n_ += speed * s_n;
+  sum_tv_n_ += seconds_between(start_.t, snap->t) * speed * s_n;
+  sum_u_n_ += s_n;
   sum_speed_ += speed;
   max_sigma_ = std::max(max_sigma_, sigma);
   ++epochs_;
@@ -188,7 +190,7 @@ std::optional<MotionAligner::Result> MotionAligner::result() const {
   const Vec3 f_bs = C_bs_a * dV_a;                                           // int C_bs_b f
   const Vec3 w_bs = C_bs_a * ((end_.w_a - start_.w_a) - ts_a * dV_a);        // int (t-ts) C_bs_b f
   const Vec3 x_bs = C_bs_a * sum_x_a_;
-  const Vec3 s_n = sum_s_n_ + w_in.cross(sum_ts_n_);  // courses mapped into n(ts)
+  const Vec3 s_n = sum_v_n_ + w_in.cross(sum_tv_n_);  // velocities mapped into n(ts)
   const Mat3 C_bs_be = C_bs_a * end_.q_a_b.toRotationMatrix();
 
   // right-hand side: int C_n_b f dt = dv - int g dt + int (2 w_ie + w_en) x v dt (Groves eq. 5.54)
@@ -221,7 +223,7 @@ std::optional<MotionAligner::Result> MotionAligner::result() const {
 
   // 1-sigma. Heading: the course-to-heading allowance (sideslip, leeway, current), the course
   // noise sigma_v / speed (no sqrt(N) credit: GNSS velocity errors are correlated over seconds),
-  // and the gyro drift over the window (ARW sqrt(T) + bias T). Level (each axis): accelerometer
+  // the residual of averaging the wave-induced course swing, and the gyro drift over the window (ARW sqrt(T) + bias T). Level (each axis): accelerometer
   // bias b/g; the GNSS velocity error at both ends sqrt(2) sigma_v / (g T); VRW N_a sqrt(T)/(g T);
   // gyro drift; and second-order terms of the heading error sigma_psi: through a horizontal
   // velocity change |dv_h| / (g T), through the Earth-rate correction |w_in| T / 2 and through
@@ -232,8 +234,15 @@ std::optional<MotionAligner::Result> MotionAligner::result() const {
   const double ba = std::hypot(imu_.accel_bias_initial_sigma_mps2, imu_.accel_bias_instability_mps2);
   const double gyro = imu_.gyro_arw_rad_per_sqrt_s * std::sqrt(T) + eps * T;
   const double sig_course = max_sigma_ / speed;
+  // Wave orbital velocity swings the course by several degrees at the wave period; the window
+  // average keeps a residual of at most amplitude * P / (pi T) for a sinusoid, i.e. about
+  // scatter_rms * P / (pi T) (rms over phases). The scatter comes from the data: the mean
+  // resultant length Rbar of the course unit vectors gives the circular variance 2 (1 - Rbar).
+  const double rbar = std::min(1.0, sum_u_n_.norm() / epochs_);
+  const double scatter = std::sqrt(2.0 * (1.0 - rbar));
+  const double sig_avg = scatter * opt_.wave_period_s / (M_PI * T);
   const double sig_h = std::sqrt(opt_.course_to_heading_sigma_rad * opt_.course_to_heading_sigma_rad +
-                                 sig_course * sig_course + gyro * gyro);
+                                 sig_course * sig_course + sig_avg * sig_avg + gyro * gyro);
   const double dvh = (v_end_ - v_start_).head<2>().norm();
   const double lever = (w_nb_s.cross(l).norm() + w_nb_e.cross(l).norm()) / (gmag * T);
   const double terms[] = {ba / gmag,

@@ -1,8 +1,10 @@
 // In-motion coarse alignment from GNSS velocity when the vehicle is already under way.
 //
-// Heading: the GNSS course over ground (direction of the horizontal velocity), averaged over the
-// window as vector pairs {body x axis in the window-start body frame bs, course direction in n},
-// so that yaw oscillation and gentle turns measured by the gyros do not bias it.
+// Heading: the GNSS course over ground, averaged over the window as vector pairs {speed * body x
+// axis in the window-start body frame bs, horizontal velocity in n}: the course of the mean
+// velocity (averaging unit vectors instead would bias the course at second order by the
+// correlation of the along- and cross-track wave orbital velocities), and yaw oscillation and
+// gentle turns measured by the gyros do not bias it.
 // Roll/pitch: levelling over the window in the inertially frozen start body frame bs (Groves 2013
 // sec. 5.6.2 and 14.2.1; the velocity-matching form of Titterton & Weston sec. 10.4; Silson 2011):
 //   int_ts^te C_n_b f_b dt = v_n(te) - v_n(ts) - int g_n dt + int (2 w_ie_n + w_en_n) x v_n dt
@@ -37,6 +39,9 @@ struct MotionAlignerOptions {
   double course_to_heading_sigma_rad = 5.0 * kDegToRad; ///< sideslip / leeway / current allowance
   double max_course_spread_rad = 30.0 * kDegToRad;     ///< a larger turn in the window restarts it
   double default_velocity_sigma_mps = 0.05;            ///< per horizontal axis, when not given
+  /// Dominant period of the course fluctuation (wave orbital velocity, yaw-ing) assumed when the
+  /// residual of the course average is turned into a sigma: scatter_rms * period / (pi T).
+  double wave_period_s = 10.0;
   Vec3 gnss_lever_b_m = Vec3::Zero();                  ///< antenna phase centre in body FRD
 };
 
@@ -107,9 +112,10 @@ class MotionAligner {
   Vec3 v_start_ = Vec3::Zero(), v_end_ = Vec3::Zero(), v_prev_ = Vec3::Zero();
   Time t_prev_gnss_{};
   bool vertical_ = true;
-  Vec3 sum_x_a_ = Vec3::Zero();   // sum of body x axes at the GNSS epochs, frame a
-  Vec3 sum_s_n_ = Vec3::Zero();   // sum of course unit vectors
-  Vec3 sum_ts_n_ = Vec3::Zero();  // sum of (t_j - ts) * course unit vectors
+  Vec3 sum_x_a_ = Vec3::Zero();   // sum of speed * body x axis at the GNSS epochs, frame a
+  Vec3 sum_v_n_ = Vec3::Zero();   // sum of horizontal velocities (the course of their mean)
+  Vec3 sum_tv_n_ = Vec3::Zero();  // sum of (t_j - ts) * horizontal velocities
+  Vec3 sum_u_n_ = Vec3::Zero();   // sum of course unit vectors (spread and scatter)
   Vec3 int_v_n_ = Vec3::Zero();   // int v_n dt (trapezoid over GNSS epochs)
   double sum_speed_ = 0.0;
   double max_sigma_ = 0.0;

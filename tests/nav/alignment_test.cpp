@@ -264,6 +264,21 @@ TEST(InertialFrameAligner, Fog100MooredWithinDerivedBound) {
   }
 }
 
+// A vessel swinging at a single-point mooring: heading +-20 deg over 150 s on top of the waves.
+// All rotation is measured by the gyros, so the bound is the same as for a steady heading.
+TEST(InertialFrameAligner, SwingingAtTheMooringWithinDerivedBound) {
+  Motion m = moored_waves(45.0, 123.0);
+  m.yaw = {20.0 * kDegToRad, 150.0, 0.3};
+  for (std::uint64_t seed : {13u, 34u}) {
+    const MooredRun r = run_moored(m, SensorErrors::fog100(seed), SensorErrors::spec_of_fog100_test());
+    print("swinging 600 s", r.err_600, r.sig_600);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_LT(std::abs(r.err_300(i)), 3.0 * r.sig_300(i)) << seed << " axis " << i;
+      EXPECT_LT(std::abs(r.err_600(i)), 3.0 * r.sig_600(i)) << seed << " axis " << i;
+    }
+  }
+}
+
 // Biases only (no ARW/VRW): the estimator must reach the classical limits, not just stay inside
 // a loose bound. Gyrocompass (Titterton & Weston sec. 10.3): heading error = -eps_E / (Omega cos L)
 // + tan(L) b_E / g, with eps_E, b_E the east components of the gyro and accelerometer biases (the
@@ -414,6 +429,159 @@ TEST(InertialFrameAligner, RefusesEarlyDegenerateAndBadInput) {
   }
   EXPECT_FALSE(dead.C_n_b().has_value());
   EXPECT_TRUE(dead.sigma_attitude_rad(ImuNoise::fog100()).allFinite());
+}
+
+// =============================================================================================
+// In-motion alignment from GNSS velocity.
+
+Motion under_way(double course_deg, double crab_deg, double speed_mps) {
+  Motion m = moored_waves(45.0, course_deg + crab_deg);
+  const double c = course_deg * kDegToRad;
+  m.v0_n_mps = Vec3(speed_mps * std::cos(c), speed_mps * std::sin(c), 0.0);
+  m.yaw = {1.0 * kDegToRad, 11.0, 0.4};  // yaw-ing in the waves
+  return m;
+}
+
+struct MotionRun {
+  std::optional<MotionAligner::Result> res;
+  Vec3 err = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  double window_s = 0.0;
+};
+
+/// IMU at 100 Hz, GNSS velocity of the antenna (lever l_b) at 5 Hz with white noise sigma_v.
+MotionRun run_motion(const Motion& m, SensorErrors err, const MotionAlignerOptions& opt,
+                     const Vec3& lever_true_b_m, double sigma_v, double t_end, std::uint64_t seed) {
+  MotionAligner al(Geodetic{m.lat_rad, 0.1, m.h_m}, AlignmentConfig{},
+                   SensorErrors::spec_of_fog100_test(), opt);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> nd(0.0, 1.0);
+  const int n = static_cast<int>(std::lround(t_end / kDt));
+  for (int k = 1; k <= n; ++k) {
+    const double t = k * kDt;
+    ImuSample s = exact_sample(m, t, kDt);
+    err.apply(s);
+    EXPECT_TRUE(al.add(s));
+    if (k % 20 == 0) {
+      const Truth tr = truth(m, t);
+      Vec3 v = tr.v_n + tr.C_n_b * tr.w_nb_b.cross(lever_true_b_m);
+      v += Vec3(sigma_v * nd(rng), sigma_v * nd(rng), 2.0 * sigma_v * nd(rng));
+      EXPECT_TRUE(al.add_gnss_velocity(Time::from_s(t), v, sigma_v));
+    }
+  }
+  MotionRun out;
+  out.res = al.result();
+  if (out.res) {
+    const Truth tr = truth(m, out.res->t.s());
+    out.err = attitude_error(out.res->C_n_b, tr.C_n_b);
+    out.window_s = out.res->window_s;
+  }
+  return out;
+}
+
+// A straight run at 3 m/s on course 060 through waves (roll 4 deg / 7 s, pitch 2 deg / 9 s, yaw
+// 1 deg / 11 s, heave 0.5 m, orbital surge/sway 0.25/0.35 m), FOG-100 errors, GNSS velocity at
+// 5 Hz with 3 cm/s noise, 30 s window. No current/sideslip in this run, so with the default 5 deg
+// course-to-heading allowance the error must be far inside 1 sigma, and with that allowance
+// shrunk to 0.2 deg the heading must still be within 3 of the (then course-noise dominated)
+// sigma. Level: within 3 sigma, the sigma being dominated by the GNSS velocity error at the two
+// window ends, sqrt(2) 0.03 / (g 30 s) = 1.4e-4 rad. (The truth's tangent plane differs from the
+// local NED after 100 m by 1.6e-5 rad: negligible here.)
+TEST(MotionAligner, StraightRunWithWavesRecoversHeadingAndLevelWithinSigma) {
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    const Motion m = under_way(60.0, 0.0, 3.0);
+    MotionAlignerOptions opt;
+    const MotionRun r = run_motion(m, SensorErrors::fog100(seed), opt, Vec3::Zero(), 0.03, 40.0, seed);
+    ASSERT_TRUE(r.res.has_value());
+    print("in-motion default", r.err, r.res->sigma_attitude_rad);
+    EXPECT_GE(r.window_s, 30.0);
+    EXPECT_LT(std::abs(r.err.z()), r.res->sigma_attitude_rad.z());
+    EXPECT_LT(std::abs(r.err.x()), 3.0 * r.res->sigma_attitude_rad.x());
+    EXPECT_LT(std::abs(r.err.y()), 3.0 * r.res->sigma_attitude_rad.y());
+    EXPECT_LT(r.res->sigma_attitude_rad.x(), 0.03 * kDegToRad);  // a real levelling, not a guess
+
+    opt.course_to_heading_sigma_rad = 0.2 * kDegToRad;
+    const MotionRun t = run_motion(m, SensorErrors::fog100(seed), opt, Vec3::Zero(), 0.03, 40.0, seed);
+    ASSERT_TRUE(t.res.has_value());
+    print("in-motion tight allowance", t.err, t.res->sigma_attitude_rad);
+    EXPECT_LT(std::abs(t.err.z()), 3.0 * t.res->sigma_attitude_rad.z());
+  }
+}
+
+// Current/sideslip: the vessel crabs 3 deg (heading = course + 3 deg). The course cannot see this
+// -- the documented limit -- so the heading error equals the crab angle, inside the default
+// 5 deg allowance; the level is unaffected.
+TEST(MotionAligner, CrabAngleIsTheDocumentedLimit) {
+  const Motion m = under_way(60.0, 3.0, 3.0);
+  const MotionRun r = run_motion(m, SensorErrors::fog100(4), MotionAlignerOptions{}, Vec3::Zero(), 0.03, 40.0, 4);
+  ASSERT_TRUE(r.res.has_value());
+  print("in-motion crab 3 deg", r.err, r.res->sigma_attitude_rad);
+  EXPECT_NEAR(r.err.z(), -3.0 * kDegToRad, 0.5 * kDegToRad);
+  EXPECT_LT(std::abs(r.err.z()), r.res->sigma_attitude_rad.z());
+  EXPECT_LT(std::abs(r.err.x()), 3.0 * r.res->sigma_attitude_rad.x());
+  EXPECT_LT(std::abs(r.err.y()), 3.0 * r.res->sigma_attitude_rad.y());
+}
+
+// GNSS antenna on a 4 m mast: the rolling moves it at ~0.25 m/s, which uncorrected would tilt the
+// levelling by up to sqrt(2) 0.25 / (g T) ~ 1e-3 rad. With the lever arm given, the level stays
+// within its sigma; course 179.5 deg with the yaw oscillation crossing +-180 on the way.
+TEST(MotionAligner, LeverArmAndHeadingAcrossTheWrap) {
+  const Vec3 lever(1.0, 0.3, -4.0);
+  const Motion m = under_way(179.5, 0.0, 2.5);
+  MotionAlignerOptions opt;
+  opt.gnss_lever_b_m = lever;
+  const MotionRun r = run_motion(m, SensorErrors::fog100(5), opt, lever, 0.03, 45.0, 5);
+  ASSERT_TRUE(r.res.has_value());
+  print("in-motion lever + wrap", r.err, r.res->sigma_attitude_rad);
+  for (int i = 0; i < 3; ++i) EXPECT_LT(std::abs(r.err(i)), 3.0 * r.res->sigma_attitude_rad(i)) << i;
+  EXPECT_LT(std::abs(r.err.z()), r.res->sigma_attitude_rad.z());
+  const MotionRun u = run_motion(m, SensorErrors::fog100(5), MotionAlignerOptions{}, lever, 0.03, 45.0, 5);
+  ASSERT_TRUE(u.res.has_value());
+  print("  same, lever not given", u.err, u.res->sigma_attitude_rad);
+  EXPECT_GT(u.err.head<2>().norm(), 2.0 * r.err.head<2>().norm()) << "the lever-arm term matters";
+}
+
+// Refusals: too slow (course meaningless), too early, non-finite input, GNSS times the IMU has
+// not covered, and a turn beyond the allowed course spread restarts the window.
+TEST(MotionAligner, RefusesSlowEarlyAndBadInput) {
+  {
+    const Motion slow = under_way(60.0, 0.0, 0.5);  // below moving_speed_mps = 0.8
+    const MotionRun r = run_motion(slow, SensorErrors::none(), MotionAlignerOptions{}, Vec3::Zero(), 0.0, 60.0, 1);
+    EXPECT_FALSE(r.res.has_value());
+  }
+  const Motion m = under_way(60.0, 0.0, 3.0);
+  MotionAligner al(Geodetic{m.lat_rad, 0.0, 0.0}, AlignmentConfig{}, ImuNoise::fog100());
+  EXPECT_FALSE(al.result().has_value());
+  EXPECT_FALSE(al.add_gnss_velocity(Time::from_s(0.5), Vec3(1.5, 2.6, 0.0)));  // no IMU yet
+  int k = 1;
+  for (; k <= 2000; ++k) {
+    ASSERT_TRUE(al.add(exact_sample(m, k * kDt, kDt)));
+    if (k % 20 == 0) {
+      ASSERT_TRUE(al.add_gnss_velocity(Time::from_s(k * kDt), truth(m, k * kDt).v_n, 0.03));
+    }
+  }
+  EXPECT_FALSE(al.result().has_value()) << "result before the 30 s window";
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(al.add_gnss_velocity(Time::from_s(k * kDt), Vec3(nan, 0.0, 0.0)));
+  EXPECT_FALSE(al.add_gnss_velocity(Time::from_s(k * kDt + 10.0), Vec3(1.5, 2.6, 0.0)));  // future
+  EXPECT_FALSE(al.add_gnss_velocity(Time::from_s(k * kDt - 10.0), Vec3(1.5, 2.6, 0.0)));  // too old
+  ImuSample bad = exact_sample(m, k * kDt, kDt);
+  bad.dvel_b_mps.y() = nan;
+  EXPECT_FALSE(al.add(bad));
+  EXPECT_EQ(al.rejected(), 5u);
+  for (; k <= 4000; ++k) {
+    ASSERT_TRUE(al.add(exact_sample(m, k * kDt, kDt)));
+    if (k % 20 == 0) {
+      ASSERT_TRUE(al.add_gnss_velocity(Time::from_s(k * kDt), truth(m, k * kDt).v_n, 0.03));
+    }
+  }
+  ASSERT_TRUE(al.result().has_value());
+  EXPECT_TRUE(al.result()->C_n_b.allFinite());
+  // a course 90 deg off (a hard turn) restarts the window
+  const std::uint64_t restarts = al.restarts();
+  ASSERT_TRUE(al.add(exact_sample(m, k * kDt, kDt)));
+  ASSERT_TRUE(al.add_gnss_velocity(Time::from_s(k * kDt), Vec3(-2.6, 1.5, 0.0), 0.03));
+  EXPECT_EQ(al.restarts(), restarts + 1);
+  EXPECT_FALSE(al.result().has_value());
 }
 
 }  // namespace

@@ -1,0 +1,13 @@
+#!/usr/bin/env bash
+# The README's main job. Until the daemon exists (a later issue), it runs the best end-to-end
+# thing navd has: a DVL self-calibration on the paper's TRAJ03 figure-eight in the built-in
+# simulator, through the very navigation core the daemon will run, and shows the result and plots.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+"$root/scripts/build.sh"
+build="${NAVD_BUILD_DIR:-$root/build}"
+out="${NAVD_OUT_DIR:-$root/out/traj03}"
+mkdir -p "$out"
+"$build/sim/navsim" run --trajectory traj03 --seed 7 --plot "$out" "$@"
+echo
+echo "plots and history written to $out"

@@ -71,6 +71,7 @@ FrameResult KvhFramer::finish(const KvhCandidate& c, std::span<const std::uint8_
 
 FrameResult KvhFramer::step(std::span<const std::uint8_t> in) noexcept {
   frame_ = {};
+  discarded_ = 0;
   if (in.empty()) return FrameResult::need_more(0);
   if (buf_.empty()) {  // fast path: frame in place
     const KvhCandidate c = kvh_frame_at(in, cfg_);
@@ -80,6 +81,7 @@ FrameResult KvhFramer::step(std::span<const std::uint8_t> in) noexcept {
     }
     kind_ = c.kind;
     if (c.result.status == FrameStatus::good) frame_ = in.first(c.result.consumed);
+    if (c.result.status == FrameStatus::bad) discarded_ = c.result.consumed;
     return c.result;
   }
   // Slow path: complete the buffered tail with bytes from `in`.
@@ -89,6 +91,7 @@ FrameResult KvhFramer::step(std::span<const std::uint8_t> in) noexcept {
   if (c.result.status == FrameStatus::need_more) return FrameResult::need_more(n);
   FrameResult r = finish(c, buf_.view());
   const std::size_t used = c.result.consumed;
+  if (c.result.status == FrameStatus::bad) discarded_ = used;
   if (used > old) {
     // Past the old bytes: give the unused part of `in` back to the caller so
     // the fast path can frame it in place.

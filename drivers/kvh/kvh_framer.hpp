@@ -37,9 +37,12 @@ class KvhFramer {
   FrameResult step(std::span<const std::uint8_t> in) noexcept;
   std::span<const std::uint8_t> frame() const noexcept { return frame_; }
   KvhFrameKind kind() const noexcept { return kind_; }
+  /// Bytes thrown away by the last bad step (not the same as its `consumed`
+  /// when buffered bytes were involved).
+  std::size_t discarded() const noexcept { return discarded_; }
   const KvhConfig& config() const noexcept { return cfg_; }
   std::size_t buffered() const noexcept { return buf_.size(); }
-  void reset() noexcept { buf_.clear(); frame_ = {}; }
+  void reset() noexcept { buf_.clear(); frame_ = {}; discarded_ = 0; }
 
  private:
   FrameResult finish(const KvhCandidate& c, std::span<const std::uint8_t> at) noexcept;
@@ -49,6 +52,7 @@ class KvhFramer {
   std::array<std::uint8_t, kKvhMaxFrameLen> copy_{};
   std::span<const std::uint8_t> frame_;
   KvhFrameKind kind_ = KvhFrameKind::none;
+  std::size_t discarded_ = 0;
 };
 
 }  // namespace drivers

@@ -27,7 +27,7 @@ void KvhParser::feed(std::span<const std::uint8_t> chunk, std::int64_t t_rx_ns, 
   while (!chunk.empty()) {
     const FrameResult r = framer_.step(chunk);
     if (r.status == FrameStatus::bad) {
-      stats_.bytes_skipped += r.consumed;
+      stats_.bytes_skipped += framer_.discarded();
       // A bad checksum is its own event; a run of header-less bytes counts once.
       if (r.reason != RejectReason::garbage || !hunting_) reject(r.reason, sink);
       hunting_ = true;

@@ -163,9 +163,14 @@ TEST(KvhResync, GarbageBeforeBetweenAndAfter) {
   append(s, garbage);
   append(s, encode(make_raw(KvhFormat::A, 2)));
   append(s, garbage);
-  for (std::size_t chunk : {1u, 3u, 7u, 1000u}) {
-    KvhStats st;
-    auto sink = parse_all({}, s, chunk, &st);
+  for (std::size_t chunk : {1u, 2u, 3u, 7u, 1000u}) {
+    KvhParser p;
+    RecordingSink sink;
+    for (std::size_t i = 0; i < s.size(); i += chunk)
+      p.feed(std::span(s).subspan(i, std::min(chunk, s.size() - i)), 0, sink);
+    p.finish(sink);
+    const KvhStats& st = p.stats();
+    EXPECT_EQ(st.bytes_skipped, 3 * garbage.size()) << chunk;  // exact byte accounting
     ASSERT_EQ(sink.samples.size(), 2u) << chunk;
     EXPECT_EQ(sink.samples[1].lost_before, 0u);
     EXPECT_GE(st.rejects.count(RejectReason::garbage), 2u);

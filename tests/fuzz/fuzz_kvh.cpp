@@ -16,7 +16,14 @@ namespace {
 
 struct CheckingSink : drivers::KvhSink {
   drivers::KvhConfig cfg;
+  std::size_t framed_bytes = 0;  // bytes of every CRC/checksum-valid message
+  void on_bit(const drivers::KvhBitMessage& m) override { framed_bytes += m.length; }
+  void on_reject(drivers::RejectReason r) override {
+    if (r == drivers::RejectReason::implausible_value || r == drivers::RejectReason::malformed)
+      framed_bytes += drivers::kvh_frame_len(cfg.format);  // valid frame, rejected content
+  }
   void on_sample(const drivers::KvhSample& s) override {
+    framed_bytes += drivers::kvh_frame_len(cfg.format);
     std::uint8_t buf[drivers::kKvhMaxFrameLen];
     const std::size_t n = drivers::kvh_encode(s.raw, buf);
     const auto c = drivers::kvh_frame_at(std::span(buf, n), cfg);
@@ -54,6 +61,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     parser.feed(in.subspan(i, std::min(chunk, in.size() - i)), static_cast<std::int64_t>(i), sink);
   parser.finish(sink);
   const auto& st = parser.stats();
-  if (st.bytes_in != in.size() || st.bytes_skipped > st.bytes_in) std::abort();
+  // Every input byte is either part of a framed message or counted as skipped.
+  if (st.bytes_in != in.size() || st.bytes_skipped + sink.framed_bytes != st.bytes_in) std::abort();
   return 0;
 }

@@ -1,0 +1,160 @@
+#include "sim/run.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "nav/calibration_manager.hpp"
+
+namespace sim {
+
+namespace {
+constexpr double kRadToDeg = 180.0 / M_PI;
+constexpr double kDeg = M_PI / 180.0;
+}  // namespace
+
+nav::NavigatorConfig navigator_config(const Scenario& sc) {
+  nav::NavigatorConfig c;
+  c.imu = sc.imu.spec;
+  c.dvl.sigma_fraction_of_speed = sc.dvl.sigma_fraction_of_speed;
+  c.dvl.sigma_floor_mps = sc.dvl.sigma_floor_mps;
+  c.dvl.lever_b_m = sc.dvl.lever_b_m;
+  c.gnss.lever_b_m = sc.gnss.lever_b_m;
+  c.gnss.bias_sigma_horizontal_m = sc.gnss.markov_sigma_horizontal_m;
+  c.gnss.bias_sigma_vertical_m = sc.gnss.markov_sigma_vertical_m;
+  c.gnss.bias_tau_s = sc.gnss.markov_tau_s;
+  c.depth.lever_b_m = sc.depth.lever_b_m;
+  c.depth.surface_height_m = sc.depth.surface_height_m;
+  return c;
+}
+
+nav::InitialState initial_state(const Scenario& sc, const TruthState& s0) {
+  const InitialErrors& e = sc.initial;
+  Rng rng(stream_seed(sc.seed, "initial"));
+  const double sec_lat = 1.0 / std::cos(s0.position.lat_rad);
+  const double level = e.level_sigma_deg * kDeg, heading = e.heading_sigma_deg * kDeg * sec_lat;
+  nav::InitialState init;
+  init.t = nav::Time{0};
+  init.sigma_position_ned_m = Vec3::Constant(std::max(e.position_sigma_m, 0.1));
+  init.sigma_velocity_ned_mps = Vec3::Constant(std::max(e.velocity_sigma_mps, 0.01));
+  init.sigma_attitude_rad = Vec3(std::max(level, 1e-5), std::max(level, 1e-5), std::max(heading, 1e-5));
+  // Draw always (so `apply` does not shift other streams), apply if asked.
+  const Vec3 dp(rng.normal(), rng.normal(), rng.normal()), dv(rng.normal(), rng.normal(), rng.normal());
+  const Vec3 da(rng.normal(), rng.normal(), rng.normal());
+  const double k = e.apply ? 1.0 : 0.0;
+  init.position = nav::Earth::wgs84().geodetic_from_ned(s0.position, k * e.position_sigma_m * dp);
+  init.velocity_n_mps = s0.v_n_mps + k * e.velocity_sigma_mps * dv;
+  init.rpy_rad = s0.rpy_rad + k * Vec3(level * da.x(), level * da.y(), heading * da.z());
+  return init;
+}
+
+nav::DvlCalibration start_calibration(const Scenario& sc) {
+  nav::DvlCalibration c;
+  if (sc.calibration == CalibrationMode::Known) {
+    c.misalignment_rad = sc.dvl.misalignment_rad;
+    c.scale_factor = sc.dvl.scale_factor;
+  }
+  return c;
+}
+
+namespace {
+
+/// Feeds the streams into the navigator in time order.
+class Feeder {
+ public:
+  Feeder(const SensorStreams& st, nav::Navigator& nav) : st_(st), nav_(nav) {}
+  /// Delivers every measurement with t_valid <= t.
+  void deliver_until(nav::Time t) {
+    while (g_ < st_.gnss.size() && st_.gnss[g_].t_valid <= t) nav_.update(st_.gnss[g_++]);
+    while (gv_ < st_.gnss_velocity.size() && st_.gnss_velocity[gv_].t_valid <= t) nav_.update(st_.gnss_velocity[gv_++]);
+    while (d_ < st_.dvl.size() && st_.dvl[d_].t_valid <= t) nav_.update(st_.dvl[d_++]);
+    while (z_ < st_.depth.size() && st_.depth[z_].t_valid <= t) nav_.update(st_.depth[z_++]);
+  }
+
+ private:
+  const SensorStreams& st_;
+  nav::Navigator& nav_;
+  std::size_t g_ = 0, gv_ = 0, d_ = 0, z_ = 0;
+};
+
+RunSample sample(const nav::Solution& sol, const TruthState& s) {
+  RunSample r;
+  r.t_s = s.t_s;
+  r.position_error_ned_m = nav::Earth::wgs84().ned_from_geodetic(s.position, sol.position);
+  r.velocity_error_ned_mps = sol.velocity_n_mps - s.v_n_mps;
+  r.sigma_position_ned_m = sol.sigma_position_ned_m;
+  r.sigma_velocity_ned_mps = sol.sigma_velocity_ned_mps;
+  r.misalignment_est_rad = sol.dvl.misalignment_rad;
+  r.misalignment_sigma_rad = sol.dvl.sigma_misalignment_rad;
+  r.scale_factor_est = sol.dvl.scale_factor;
+  r.scale_factor_sigma = sol.dvl.sigma_scale_factor;
+  r.heading_error_rad = std::remainder(sol.rpy_rad.z() - s.rpy_rad.z(), 2.0 * M_PI);
+  return r;
+}
+
+double path_length_m(const Truth& truth, double duration_s) {
+  // Trapezoid on the analytic speed at 0.1 s: exact to < 1e-6 m for these smooth profiles.
+  double l = 0.0, prev = truth.trajectory().kinematics(0.0).speed_mps;
+  for (double t = 0.1; t <= duration_s + 1e-9; t += 0.1) {
+    const double u = truth.trajectory().kinematics(t).speed_mps;
+    l += 0.05 * (prev + u);
+    prev = u;
+  }
+  return l;
+}
+
+}  // namespace
+
+RunResult run_simulation(const Scenario& sc, const RunOptions& opt) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Truth truth = make_truth(sc);
+  const SensorStreams st = generate_streams(sc, truth);
+  const auto t1 = std::chrono::steady_clock::now();
+
+  nav::Navigator nav(opt.filter_config ? *opt.filter_config : navigator_config(sc), start_calibration(sc));
+  nav.initialize(initial_state(sc, truth.at(0.0)));
+  if (sc.calibration == CalibrationMode::Estimate) nav.calibration().start_calibration(nav::Time{0});
+
+  RunResult r;
+  r.trajectory = truth.trajectory().name();
+  r.seed = sc.seed;
+  r.mode = sc.calibration;
+  Feeder feeder(st, nav);
+  const std::int64_t hist_ns = opt.history_interval_s > 0 ? std::llround(opt.history_interval_s * 1e9) : 0;
+  for (const nav::ImuSample& s : st.imu) {
+    nav.propagate(s);
+    feeder.deliver_until(s.t);
+    const bool last = &s == &st.imu.back();
+    if ((hist_ns > 0 && s.t.ns % hist_ns == 0) || last || s.t.ns % 1'000'000'000 == 0) {
+      const RunSample rs = sample(nav.solution(), truth.at(s.t.s()));
+      r.max_horizontal_error_m = std::max(r.max_horizontal_error_m, rs.position_error_ned_m.head<2>().norm());
+      if (hist_ns > 0 && (s.t.ns % hist_ns == 0 || last)) r.history.push_back(rs);
+      if (last) {
+        r.final_horizontal_error_m = rs.position_error_ned_m.head<2>().norm();
+        r.final_speed_error_mps = rs.velocity_error_ned_mps.norm();
+      }
+    }
+  }
+
+  const nav::Solution& sol = nav.solution();
+  const nav::CalibrationStatus& cs = nav.calibration().status();
+  r.misalignment_true_rad = sc.dvl.misalignment_rad;
+  r.scale_factor_true = sc.dvl.scale_factor;
+  r.misalignment_est_rad = sol.dvl.misalignment_rad;
+  r.misalignment_sigma_rad = sol.dvl.sigma_misalignment_rad;
+  r.scale_factor_est = sol.dvl.scale_factor;
+  r.scale_factor_sigma = sol.dvl.sigma_scale_factor;
+  r.misalignment_error_norm_deg = (r.misalignment_est_rad - r.misalignment_true_rad).norm() * kRadToDeg;
+  r.scale_factor_error = r.scale_factor_est - r.scale_factor_true;
+  r.converged = cs.convergence_time_s >= 0.0;
+  if (r.converged) r.convergence_time_s = cs.convergence_time_s;
+  r.calibration_state = std::string(nav::to_string(cs.state)) + "/" + nav::to_string(cs.reason);
+  r.duration_s = st.imu.empty() ? 0.0 : st.imu.back().t.s();
+  r.distance_m = path_length_m(truth, r.duration_s);
+  r.counters = sol.counters;
+  const auto t2 = std::chrono::steady_clock::now();
+  r.sim_wall_s = std::chrono::duration<double>(t1 - t0).count();
+  r.wall_s = std::chrono::duration<double>(t2 - t0).count();
+  return r;
+}
+
+}  // namespace sim

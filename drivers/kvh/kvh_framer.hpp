@@ -2,7 +2,10 @@
 // kvh_frame_at() is the pure core: it looks at one candidate at the start of a
 // span, never reads past it, never allocates. Resync rule: a bad candidate is
 // skipped only up to the next 0xFE after its first byte, so a false header
-// inside data cannot swallow the real frame behind it.
+// inside data cannot swallow the real frame behind it. Known limit: the AB
+// BIT message has no documented checksum, so (unless verify_bit_ab_checksum)
+// a false "FE 81 00 AB" met while resynchronising consumes 13 bytes and can
+// cost the one data frame that starts inside them.
 #pragma once
 #include <array>
 #include <cstddef>

@@ -108,6 +108,31 @@ TEST(Navdecode, GarbageExitsZeroForEveryProtocol) {
   std::remove(f.c_str());
 }
 
+TEST(Navdecode, DvlKeys) {
+  const std::string f = temp_file(
+      R"({"time":1.0,"vx":0.1,"vy":-0.2,"vz":0.03,"fom":0.002,"altitude":2.5,"velocity_valid":true,"status":0,"type":"velocity"})"
+      "\n{\"type\":\"position_local\",\"x\":1}\n");
+  const Result r = run("-p wl-dvl " + f);
+  std::remove(f.c_str());
+  if (r.status == 2) GTEST_SKIP() << "wl-dvl not built";
+  ASSERT_EQ(r.status, 0);
+  ASSERT_EQ(r.lines.size(), 3u);
+  EXPECT_EQ(r.lines[0]["type"], "dvl");
+  ASSERT_EQ(r.lines[0]["velocity_mps"].size(), 3u);
+  EXPECT_DOUBLE_EQ(r.lines[0]["velocity_mps"][1].get<double>(), -0.2);
+  EXPECT_EQ(r.lines[0]["valid"], true);
+  EXPECT_EQ(r.lines[1]["type"], "position_local");
+  EXPECT_EQ(r.lines[2]["stats"]["good"], 2);
+  const std::string g = temp_file(":BS,  -420,  +123, +2000,A\r\n:BI,-32768,  -420, +2000,    +0,V\r\n");
+  const Result p = run("-p pd6 " + g);
+  std::remove(g.c_str());
+  ASSERT_EQ(p.status, 0);
+  ASSERT_EQ(p.lines.size(), 3u);
+  EXPECT_EQ(p.lines[0]["type"], "dvl");
+  EXPECT_EQ(p.lines[1]["valid"], false);
+  EXPECT_TRUE(p.lines[1]["velocity_mps"][0].is_null());
+}
+
 TEST(Navdecode, EmptyInputAndStdin) {
   const Result r = run("-p nmea - < /dev/null");
   EXPECT_EQ(r.status, 0);

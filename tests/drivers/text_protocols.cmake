@@ -34,3 +34,7 @@ endif()
 add_executable(test_drivers_dvl "${_tp_dir}/dvl_test.cpp")
 target_link_libraries(test_drivers_dvl PRIVATE drivers_dvl GTest::gtest_main navd_warnings)
 gtest_discover_tests(test_drivers_dvl TEST_PREFIX "drivers_dvl.")
+
+add_executable(test_drivers_depth "${_tp_dir}/depth_test.cpp")
+target_link_libraries(test_drivers_depth PRIVATE drivers_depth GTest::gtest_main navd_warnings)
+gtest_discover_tests(test_drivers_depth TEST_PREFIX "drivers_depth.")

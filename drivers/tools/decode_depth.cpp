@@ -1,0 +1,49 @@
+// navdecode adapter: --protocol depth-prvat (Valeport $PRVAT + NMEA DBT/DPT),
+// depth computed with the default DepthConfig (1025 kg/m^3, 101325 Pa,
+// absolute pressure).
+#include "drivers/depth/prvat.hpp"
+#include "drivers/tools/decoders.hpp"
+
+namespace drivers::tools {
+namespace {
+
+nlohmann::json opt(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+
+struct Visitor {
+  const nmea::Sentence& s;
+  nlohmann::json operator()(const std::monostate&) const { return {{"type", "none"}}; }
+  nlohmann::json operator()(const depth::Prvat& m) const {
+    return {{"type", "PRVAT"}, {"talker", std::string(s.talker)}, {"sentence", std::string(s.raw)},
+            {"altitude_m", opt(m.altitude_m)}, {"pressure_pa", opt(m.pressure_pa)},
+            {"depth_m", opt(m.depth_m)}};
+  }
+  nlohmann::json operator()(const nmea::Dbt& m) const {
+    return {{"type", "DBT"}, {"talker", std::string(s.talker)}, {"sentence", std::string(s.raw)},
+            {"depth_m", opt(m.depth_m)}};
+  }
+  nlohmann::json operator()(const nmea::Dpt& m) const {
+    return {{"type", "DPT"}, {"talker", std::string(s.talker)}, {"sentence", std::string(s.raw)},
+            {"depth_m", opt(m.depth_m)}, {"offset_m", opt(m.offset_m)}};
+  }
+};
+
+class DepthDecoder final : public Decoder {
+ public:
+  void feed(std::span<const std::uint8_t> bytes, std::int64_t t_rx_ns, const Emit& emit) override {
+    parser_.feed({bytes, t_rx_ns}, [&](const depth::DepthMessage& m, const nmea::Sentence& s) {
+      emit(std::visit(Visitor{s}, m));
+    });
+  }
+  void finish(const Emit&) override { parser_.finish(); }
+  nlohmann::json stats() const override { return counters_json(parser_.counters()); }
+
+ private:
+  depth::DepthParser parser_;
+};
+
+std::unique_ptr<Decoder> make(const DecodeOptions&) { return std::make_unique<DepthDecoder>(); }
+
+}  // namespace
+}  // namespace drivers::tools
+
+NAVD_REGISTER_DECODER("depth-prvat", "Valeport $PRVAT pressure/altitude + NMEA DBT/DPT", &drivers::tools::make)

@@ -19,11 +19,15 @@
 //     pairs on the complement of span{1, t} before Wahba (derived in inertial_alignment.cpp), so
 //     the initial wave velocity (which would otherwise grow linearly) costs nothing and the
 //     remaining wave displacement is bounded (metres) against a signal that grows as t^2 (tilt)
-//     and t^3 (heading).
+//     and t^3 (heading). The fit is weighted by w(t) = t (T - t), a taper that vanishes at both
+//     window ends, which cuts the leak of the bounded wave displacement into the heading by a
+//     further factor ~18 / (omega T) (16x for 8 s waves at T = 300 s) for 5 % more ARW noise.
 //
-// The per-sample path keeps only fixed-size running sums (no allocation, no history): the Wahba
-// attitude-profile matrix B is assembled from them when C_n_b() is asked for.
+// The per-sample path keeps only fixed-size running sums (no allocation, no history): the
+// weighted Wahba attitude-profile matrix B is assembled from them when C_n_b() is asked for
+// (the taper depends on T only polynomially, so sums of t^j q p^T, j <= 2, suffice).
 #pragma once
+#include <array>
 #include <cstdint>
 #include <optional>
 
@@ -100,12 +104,14 @@ class InertialFrameAligner {
   Vec3 prev_dtheta_ = Vec3::Zero();
   Vec3 prev_dvel_ = Vec3::Zero();
 
-  // running sums for the projected Wahba problem (t in seconds since t0_)
+  // running sums for the weighted, projected Wahba problem (t in seconds since t0_):
+  // s_t_[j] = sum t^j (j <= 4), s_p_[j] = sum t^j p, s_q_[j] = sum t^j q (j <= 3),
+  // s_qp_[j] = sum t^j q p^T (j <= 2)
   std::uint64_t n_ = 0;
-  double s_t_ = 0.0, s_tt_ = 0.0;
-  Vec3 s_p_ = Vec3::Zero(), s_tp_ = Vec3::Zero();
-  Vec3 s_q_ = Vec3::Zero(), s_tq_ = Vec3::Zero();
-  Mat3 s_qp_ = Mat3::Zero();  // sum q p^T
+  std::array<double, 5> s_t_{};
+  std::array<Vec3, 4> s_p_{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  std::array<Vec3, 4> s_q_{Vec3::Zero(), Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  std::array<Mat3, 3> s_qp_{Mat3::Zero(), Mat3::Zero(), Mat3::Zero()};
 
   Reject last_reject_ = Reject::None;
   std::uint64_t rejected_ = 0;

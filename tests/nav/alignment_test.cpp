@@ -195,12 +195,12 @@ double horizontal_earth_rate(double lat_rad) {
 }
 double gravity(double lat_rad) { return Earth::wgs84().gravity_n(lat_rad, 0.0).norm(); }
 
-/// Worst-case heading leak of a north displacement A sin(w t + phase) (derived in
-/// inertial_alignment.cpp): 1680 A / (w g W T^4).
+/// Worst-case heading leak of a north displacement A sin(w t + phase) with the tapered fit
+/// (derived in inertial_alignment.cpp): 3e4 A / (w^2 g W T^5), valid for w T >= 15.
 double wave_heading_bound(const Motion& m, double T) {
-  const double a = std::hypot(m.north.amp, m.east.amp);  // either can project on north at any yaw
+  const double a = m.north.amp + m.east.amp;  // either can project on north
   const double w = std::min(m.north.w(), m.east.w());
-  return 1680.0 * a / (w * gravity(m.lat_rad) * horizontal_earth_rate(m.lat_rad) * std::pow(T, 4));
+  return 3e4 * a / (w * w * gravity(m.lat_rad) * horizontal_earth_rate(m.lat_rad) * std::pow(T, 5));
 }
 
 ImuNoise random_only(ImuNoise n) {
@@ -223,7 +223,7 @@ TEST(InertialFrameAligner, PerfectSensorsStaticIsNumericallyExact) {
 
 // Perfect sensors with waves (roll 4 deg / 7 s, pitch 2 deg / 9 s, yaw 0.7 deg / 13 s, heave
 // 0.5 m, surge 0.25 m, sway 0.35 m). What is left is the wave leak of the fit, which is physics
-// of the estimator, not numerics: bounded by 1680 A / (w g W T^4) (see inertial_alignment.cpp),
+// of the estimator, not numerics: bounded by 3e4 A / (w^2 g W T^5) (see inertial_alignment.cpp),
 // plus 1e-6 rad of numerics (two-sample coning/sculling residual of the wave motion, tangent
 // plane of the truth |r|/R ~ 1e-7). Tilt: 2e-6 rad.
 TEST(InertialFrameAligner, PerfectSensorsMooredWavesOnlyTheBoundedWaveLeak) {
@@ -243,8 +243,8 @@ TEST(InertialFrameAligner, PerfectSensorsMooredWavesOnlyTheBoundedWaveLeak) {
 // FOG-100 at a mooring, 45 N, heading 123 deg, with the waves above: gyro bias 0.005 deg/h and
 // accelerometer bias 50 ug per axis (signs from the seed), ARW 0.003 deg/sqrt(h), VRW
 // 0.02 m/s/sqrt(h). The errors must lie within 3 sigma of the bound derived in
-// inertial_alignment.cpp, which here is (heading) sqrt((eps/W)^2 + (1.28 ARW/(W sqrt T))^2 +
-// (5.05 VRW/(g W T^1.5))^2 + ...) = 0.085 deg at 300 s, 0.059 deg at 600 s, and (tilt)
+// inertial_alignment.cpp, which here is (heading) sqrt((eps/W)^2 + (1.35 ARW/(W sqrt T))^2 +
+// (5.94 VRW/(g W T^1.5))^2 + ...) = 0.091 deg at 300 s, 0.062 deg at 600 s, and (tilt)
 // accelerometer bias / g = 0.003 deg. The sigma is computed for a spec that describes exactly the
 // injected errors (bias 1-sigma = the per-axis magnitude).
 TEST(InertialFrameAligner, Fog100MooredWithinDerivedBound) {

@@ -264,6 +264,20 @@ TEST(InertialFrameAligner, Fog100MooredWithinDerivedBound) {
   }
 }
 
+// The same FOG-100 errors on a perfectly still platform (alongside, on land): same bound.
+TEST(InertialFrameAligner, Fog100StaticWithinDerivedBound) {
+  Motion m;  // 45 N, yaw 123 deg, no motion
+  for (std::uint64_t seed : {11u, 21u}) {
+    const MooredRun r = run_moored(m, SensorErrors::fog100(seed), SensorErrors::spec_of_fog100_test());
+    print("fog100 static 300 s", r.err_300, r.sig_300);
+    print("fog100 static 600 s", r.err_600, r.sig_600);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_LT(std::abs(r.err_300(i)), 3.0 * r.sig_300(i)) << seed << " axis " << i;
+      EXPECT_LT(std::abs(r.err_600(i)), 3.0 * r.sig_600(i)) << seed << " axis " << i;
+    }
+  }
+}
+
 // A vessel swinging at a single-point mooring: heading +-20 deg over 150 s on top of the waves.
 // All rotation is measured by the gyros, so the bound is the same as for a steady heading.
 TEST(InertialFrameAligner, SwingingAtTheMooringWithinDerivedBound) {

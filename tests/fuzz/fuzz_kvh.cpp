@@ -1,11 +1,17 @@
 // libFuzzer target for the KVH 1750/1775 framer and parser.
 // First byte picks the format and config; the rest is fed in chunks whose
 // sizes come from the data itself, so chunk boundaries are fuzzed too.
+// With bit 0x40 of the first byte set, the input is instead a recipe
+// (structure-aware mode): records that either encode a valid frame from fuzzed
+// field values (optionally with one bit flipped) or insert raw bytes, so the
+// good-frame paths are reached without a seed corpus.
 // Invariants checked: framer steps consume 1..size bytes; every delivered
 // sample re-encodes to a frame the framer accepts (round trip).
 #include <cstddef>
 #include <cstdint>
+#include <array>
 #include <cstdlib>
+#include <cstring>
 #include <span>
 
 #include "drivers/kvh/kvh_encoder.hpp"
@@ -31,6 +37,44 @@ struct CheckingSink : drivers::KvhSink {
   }
 };
 
+// Builds a byte stream from recipe records; returns its length.
+std::size_t build_stream(std::span<const std::uint8_t> in, const drivers::KvhConfig& cfg,
+                         std::span<std::uint8_t> out) {
+  std::size_t n = 0;
+  while (!in.empty() && n + drivers::kKvhMaxFrameLen + 16 <= out.size()) {
+    const std::uint8_t op = in[0];
+    in = in.subspan(1);
+    if ((op & 1) && in.size() >= 33) {  // a frame from 33 bytes of fields
+      drivers::KvhRawFrame r;
+      r.format = cfg.format;
+      std::uint8_t fields[24];
+      std::memcpy(fields, in.data(), 24);
+      for (int i = 0; i < 3; ++i) {
+        std::memcpy(&r.gyro[i], fields + 4 * i, 4);
+        std::memcpy(&r.accel[i], fields + 12 + 4 * i, 4);
+      }
+      r.status = in[24];
+      r.seq = (op & 4) ? in[25] : static_cast<std::uint8_t>(in[25] & 0x7F);
+      r.temperature = static_cast<std::int16_t>(in[26] << 8 | in[27]);
+      std::memcpy(&r.timestamp_us, in.data() + 28, 4);
+      std::memcpy(&r.aux, in.data() + 28, 4);
+      const std::size_t len = drivers::kvh_encode(r, out.subspan(n));
+      if (op & 2) out[n + in[32] % len] ^= static_cast<std::uint8_t>(1u << (op >> 5));  // corrupt one bit
+      n += len;
+      in = in.subspan(33);
+    } else if (op & 8) {  // a BIT message
+      const auto kind = (op & 16) ? drivers::KvhBitKind::ab : drivers::KvhBitKind::aa;
+      n += drivers::kvh_encode_bit(kind, in.first(std::min<std::size_t>(in.size(), 8)), out.subspan(n));
+    } else {  // raw bytes
+      const std::size_t k = std::min<std::size_t>(in.size(), (op >> 4) + 1);
+      std::memcpy(out.data() + n, in.data(), k);
+      n += k;
+      in = in.subspan(k);
+    }
+  }
+  return n;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
@@ -42,7 +86,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   cfg.accel_mode = (data[0] & 0x10) ? drivers::KvhAccelMode::delta_velocity_mps : drivers::KvhAccelMode::g;
   cfg.verify_bit_ab_checksum = data[0] & 0x20;
   const std::size_t chunk = 1 + data[1] % 64;
-  const std::span<const std::uint8_t> in(data + 2, size - 2);
+  std::span<const std::uint8_t> in(data + 2, size - 2);
+  static std::array<std::uint8_t, 1 << 16> recipe_out;
+  if (data[0] & 0x40) in = std::span<const std::uint8_t>(recipe_out.data(), build_stream(in, cfg, recipe_out));
 
   // Stateful framer contract over the whole input.
   drivers::KvhFramer framer(cfg);

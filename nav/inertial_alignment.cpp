@@ -98,7 +98,8 @@ void InertialFrameAligner::integrate(const ImuSample& s) {
   const double dt = seconds_between(last_t_, s.t);
 
   // Two-sample coning (rotation vector) and sculling corrections with the previous increments
-  // (Groves 2013 eqs. 5.97-5.98 style; Savage 1998). Both vanish for the very first sample.
+  // (Savage 1998, JGCD 21(1); Groves 2013 ch. 5, precision navigation equations). Both vanish
+  // for the very first sample.
   const Vec3 phi = dth + (1.0 / 12.0) * prev_dtheta_.cross(dth);
   const Vec3 dv_rot =
       dv + 0.5 * dth.cross(dv) + (1.0 / 12.0) * (prev_dtheta_.cross(dv) + prev_dvel_.cross(dth));
@@ -202,7 +203,7 @@ std::optional<Mat3> InertialFrameAligner::C_n_b() const {
 // Heading:
 //  * east gyro bias eps_E: the computed b0 frame tilts by eps_E t about east, which adds
 //    g eps_E t^3/6 to the north residual -- exactly the heading shape, so (any weighting)
-//    dD = -eps_E / W (the classical gyrocompass limit, Titterton & Weston sec. 10.3);
+//    dD = -eps_E / W (the classical gyrocompass limit, Titterton & Weston ch. 10);
 //  * ARW N_g: the tilt is a Brownian motion, the north residual its double integral times g;
 //    the best possible estimate of the rate W dD from a random walk over T has variance
 //    N_g^2 / T, so dD >= N_g / (W sqrt(T)); our fit is k = 1.35 times that;

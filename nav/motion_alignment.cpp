@@ -35,7 +35,7 @@ bool MotionAligner::add(const ImuSample& s) {
   }
   const Vec3& dth = s.dtheta_b_rad;
   const Vec3& dv = s.dvel_b_mps;
-  // Two-sample coning and sculling (Groves 2013 sec. 5.5.1; Savage 1998).
+  // Two-sample coning and sculling (Savage 1998; Groves 2013 ch. 5).
   const Vec3 phi = dth + (1.0 / 12.0) * prev_dtheta_.cross(dth);
   const Vec3 dv_rot =
       dv + 0.5 * dth.cross(dv) + (1.0 / 12.0) * (prev_dtheta_.cross(dv) + prev_dvel_.cross(dth));
@@ -153,7 +153,7 @@ double MotionAligner::window_elapsed_s() const {
 }
 
 // TRIAD: the primary pair (b1 -> n1) is matched exactly, the secondary only fixes the rotation
-// about it (Shuster & Oh 1981; Groves 2013 sec. 5.6.3 uses the same construction).
+// about it (Shuster & Oh 1981, JGCD 4(1)).
 std::optional<Mat3> MotionAligner::solve(const Vec3& b1, const Vec3& n1, const Vec3& b2,
                                          const Vec3& n2) const {
   const Vec3 cb = b1.cross(b2), cn = n1.cross(n2);
@@ -193,7 +193,8 @@ std::optional<MotionAligner::Result> MotionAligner::result() const {
   const Vec3 s_n = sum_v_n_ + w_in.cross(sum_tv_n_);  // velocities mapped into n(ts)
   const Mat3 C_bs_be = C_bs_a * end_.q_a_b.toRotationMatrix();
 
-  // right-hand side: int C_n_b f dt = dv - int g dt + int (2 w_ie + w_en) x v dt (Groves eq. 5.54)
+  // right-hand side: int C_n_b f dt = dv - int g dt + int (2 w_ie + w_en) x v dt
+  // (the NED velocity equation, Groves 2013 ch. 5)
   const Vec3 u0 = (v_end_ - v_start_) - g_n * T + (2.0 * w_ie + w_en).cross(int_v_n_);
   const auto C0 = solve(f_bs, u0, x_bs, s_n);
   if (!C0) return std::nullopt;

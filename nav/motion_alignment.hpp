@@ -6,7 +6,8 @@
 // correlation of the along- and cross-track wave orbital velocities), and yaw oscillation and
 // gentle turns measured by the gyros do not bias it.
 // Roll/pitch: levelling over the window in the inertially frozen start body frame bs (Groves 2013
-// sec. 5.6.2 and 14.2.1; the velocity-matching form of Titterton & Weston sec. 10.4; Silson 2011):
+// sec. 5.6 and ch. 14 on alignment; the velocity-matching idea of Titterton & Weston ch. 10;
+// Silson 2011):
 //   int_ts^te C_n_b f_b dt = v_n(te) - v_n(ts) - int g_n dt + int (2 w_ie_n + w_en_n) x v_n dt
 // with C_n_b(t) = C_n(t)_n(ts) C_n_bs C_bs_b(t) and C_bs_b from the gyros, so the wave-induced
 // roll/pitch and the accelerations cancel exactly (the GNSS velocity difference supplies the

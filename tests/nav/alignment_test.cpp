@@ -2,8 +2,8 @@
 //
 // Truth: a body whose position relative to an Earth-fixed NED tangent frame at the mooring is
 // r_n(t) = v0 t + sinusoidal surge/sway/heave, with ZYX Euler angles = constant + sinusoids.
-//   w_ib_b = w_nb_b + C_b_n w_ie_n                      (Euler-rate kinematics; Groves eq. 2.58)
-//   f_b    = C_b_n (r'' + 2 w_ie_n x r' - g_n(L, h - r_D))  (Groves eq. 5.32 in the tangent frame)
+//   w_ib_b = w_nb_b + C_b_n w_ie_n                      (ZYX Euler-rate kinematics, Groves 2013 ch. 2)
+//   f_b    = C_b_n (r'' + 2 w_ie_n x r' - g_n(L, h - r_D))  (Earth-fixed tangent frame: Coriolis, normal gravity)
 // exact apart from the tangent-plane approximation (NED at the displaced point differs from the
 // mooring's by |r| / R_earth: 5e-8 rad for 0.3 m, 3e-5 rad after 200 m under way).
 // Increments are integrated over each 10 ms interval by 4-point Gauss-Legendre quadrature
@@ -294,7 +294,7 @@ TEST(InertialFrameAligner, SwingingAtTheMooringWithinDerivedBound) {
 }
 
 // Biases only (no ARW/VRW): the estimator must reach the classical limits, not just stay inside
-// a loose bound. Gyrocompass (Titterton & Weston sec. 10.3): heading error = -eps_E / (Omega cos L)
+// a loose bound. Gyrocompass (Titterton & Weston ch. 10): heading error = -eps_E / (Omega cos L)
 // + tan(L) b_E / g, with eps_E, b_E the east components of the gyro and accelerometer biases (the
 // gyro-bias ramp is indistinguishable from the Earth-rate signature; a body-fixed horizontal
 // accelerometer bias is turned by the vertical Earth rate Omega sin L in the inertial frame);

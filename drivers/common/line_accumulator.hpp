@@ -85,10 +85,10 @@ class LineAccumulator {
             len_ = 1;
             return FrameResult::bad(RejectReason::garbage, i + 1);
           }
-          if (len_ == Capacity) {
+          if (len_ == Capacity) {  // this byte is part of the over-long line: drop it too
             len_ = 0;
             state_ = State::skipping;
-            return FrameResult::bad(RejectReason::bad_length, i);
+            return FrameResult::bad(RejectReason::bad_length, i + 1);
           }
           buf_[len_++] = static_cast<char>(b);
           ++i;

@@ -82,6 +82,18 @@ TEST(LineAccumulator, OverflowReportsBadLengthOnceAndResyncs) {
   EXPECT_EQ(c.counters.total_rejected(), 1u);
 }
 
+TEST(LineAccumulator, OverflowExactlyAtChunkEnd) {  // found by fuzz_nmea
+  for (std::size_t cut = 1; cut < 20; ++cut) {
+    drivers::LineAccumulator<8> acc({"$", true});
+    Collected c;
+    const std::string text = "$0123456789ABC\n$OK\n";
+    feed(acc, std::string_view(text).substr(0, cut), c);
+    feed(acc, std::string_view(text).substr(cut), c);
+    ASSERT_EQ(c.lines.size(), 1u) << cut;
+    EXPECT_EQ(c.counters.count(drivers::RejectReason::bad_length), 1u) << cut;
+  }
+}
+
 TEST(LineAccumulator, AnyStartWhenNoStartChars) {
   drivers::LineAccumulator<16> acc;
   Collected c;

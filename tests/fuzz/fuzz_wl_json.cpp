@@ -1,0 +1,14 @@
+// libFuzzer target: Water Linked DVL TCP JSON parser.
+#include "drivers/dvl/wl_json.hpp"
+#include "fuzz_split_check.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  using drivers::dvl::WlJsonParser;
+  fuzz::check_split_invariance<WlJsonParser>(data, size, [](const WlJsonParser& p) {
+    if (const auto* v = std::get_if<drivers::dvl::WlVelocity>(&p.message()))
+      for (double x : v->velocity_mps)
+        if (!(x >= -drivers::dvl::kMaxDvlSpeedMps && x <= drivers::dvl::kMaxDvlSpeedMps)) std::abort();
+    return std::to_string(p.message().index());
+  });
+  return 0;
+}

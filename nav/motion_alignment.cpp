@@ -224,11 +224,12 @@ std::optional<MotionAligner::Result> MotionAligner::result() const {
 
   // 1-sigma. Heading: the course-to-heading allowance (sideslip, leeway, current), the course
   // noise sigma_v / speed (no sqrt(N) credit: GNSS velocity errors are correlated over seconds),
-  // the residual of averaging the wave-induced course swing, and the gyro drift over the window (ARW sqrt(T) + bias T). Level (each axis): accelerometer
-  // bias b/g; the GNSS velocity error at both ends sqrt(2) sigma_v / (g T); VRW N_a sqrt(T)/(g T);
-  // gyro drift; and second-order terms of the heading error sigma_psi: through a horizontal
-  // velocity change |dv_h| / (g T), through the Earth-rate correction |w_in| T / 2 and through
-  // the lever-arm correction |w x l| / (g T) at each end.
+  // the residual of averaging the wave-induced course swing, and the gyro drift over the window
+  // (ARW sqrt(T) + bias T). Level (each axis): accelerometer bias b/g; the GNSS velocity error
+  // at both ends sqrt(2) sigma_v / (g T); VRW N_a sqrt(T) / (g T); gyro drift; and second-order
+  // terms of the heading error sigma_psi: through a horizontal velocity change |dv_h| / (g T),
+  // through the Earth-rate correction |w_in| T / 2 and through the lever-arm correction
+  // |w x l| / (g T) at each end.
   const double gmag = g_n.norm();
   const double speed = sum_speed_ / epochs_;
   const double eps = std::hypot(imu_.gyro_bias_initial_sigma_radps, imu_.gyro_bias_instability_radps);

@@ -240,6 +240,36 @@ TEST(InertialFrameAligner, PerfectSensorsMooredWavesOnlyTheBoundedWaveLeak) {
   }
 }
 
+// Heavier weather at the mooring: roll 10 deg / 8 s, pitch 5 deg / 10 s, yaw 3 deg / 15 s,
+// heave 2 m / 9 s, surge 1 m / 12 s, sway 1 m / 10 s, FOG-100 errors. The heading must stay inside
+// 3 sigma of the sensor bound plus the wave-leak bound (which at 300 s is now comparable, at
+// 600 s negligible), the tilt inside 3 sigma plus 1e-5 rad (larger two-sample coning/sculling
+// residual of the 10 deg roll).
+TEST(InertialFrameAligner, HeavyWeatherAtTheMooring) {
+  Motion m = moored_waves(45.0, 123.0);
+  m.roll = {10.0 * kDegToRad, 8.0, 0.2};
+  m.pitch = {5.0 * kDegToRad, 10.0, 1.0};
+  m.yaw = {3.0 * kDegToRad, 15.0, 2.2};
+  m.down = {2.0, 9.0, 0.4};
+  m.north = {1.0, 12.0, 0.9};
+  m.east = {1.0, 10.0, 2.9};
+  const MooredRun p = run_moored(m, SensorErrors::none(), SensorErrors::spec_of_fog100_test());
+  std::printf("heavy weather perfect: heading %.2e (leak bound %.2e) / %.2e (%.2e) rad, tilt %.1e %.1e\n",
+              p.err_300.z(), wave_heading_bound(m, 300.0), p.err_600.z(), wave_heading_bound(m, 600.0),
+              p.err_600.x(), p.err_600.y());
+  EXPECT_LT(std::abs(p.err_300.z()), wave_heading_bound(m, 300.0) + 1e-6);
+  EXPECT_LT(std::abs(p.err_600.z()), wave_heading_bound(m, 600.0) + 1e-6);
+  const MooredRun r = run_moored(m, SensorErrors::fog100(13), SensorErrors::spec_of_fog100_test());
+  print("heavy weather 300 s", r.err_300, r.sig_300);
+  print("heavy weather 600 s", r.err_600, r.sig_600);
+  EXPECT_LT(std::abs(r.err_300.z()), 3.0 * r.sig_300.z() + wave_heading_bound(m, 300.0));
+  EXPECT_LT(std::abs(r.err_600.z()), 3.0 * r.sig_600.z() + wave_heading_bound(m, 600.0));
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_LT(std::abs(r.err_300(i)), 3.0 * r.sig_300(i) + 1e-5) << i;
+    EXPECT_LT(std::abs(r.err_600(i)), 3.0 * r.sig_600(i) + 1e-5) << i;
+  }
+}
+
 // FOG-100 at a mooring, 45 N, heading 123 deg, with the waves above: gyro bias 0.005 deg/h and
 // accelerometer bias 50 ug per axis (signs from the seed), ARW 0.003 deg/sqrt(h), VRW
 // 0.02 m/s/sqrt(h). The errors must lie within 3 sigma of the bound derived in

@@ -40,7 +40,8 @@ SensorStreams generate_streams(const Scenario& sc, const Truth& truth) {
   const std::int64_t end_ns = std::llround(run_duration_s(sc, truth) * 1e9 / static_cast<double>(dt)) * dt;
   ImuErrorModel imu(sc.imu, stream_seed(sc.seed, "imu"));
   st.imu.reserve(static_cast<std::size_t>(end_ns / dt));
-  for (std::int64_t t = dt; t <= end_ns; t += dt) st.imu.push_back(imu.corrupt(ideal_imu_sample(truth, t, dt)));
+  const IdealImu ideal(truth, dt);
+  for (std::int64_t t = dt; t <= end_ns; t += dt) st.imu.push_back(imu.corrupt(ideal.sample(t)));
 
   if (sc.gnss.enabled) {
     GnssModel gnss(sc.gnss, stream_seed(sc.seed, "gnss"));

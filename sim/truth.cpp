@@ -76,10 +76,24 @@ Truth::Node Truth::interpolate(double t) const {
   return out;
 }
 
+EarthTerms Truth::earth_terms(double t, double heave_m) const {
+  const nav::Earth& earth = nav::Earth::wgs84();
+  const Node y = interpolate(t);
+  const double h = start_.h_m + heave_m;
+  return EarthTerms{earth.omega_ie_n(y.lat), earth.gravity_n(y.lat, h)};
+}
+
 TruthState Truth::at(double t) const {
   const nav::Earth& earth = nav::Earth::wgs84();
-  const HorizontalKinematics k = trajectory_.kinematics(t);
   const WaveMotion w = waves_.motion(t);
+  const Node y = interpolate(t);
+  const double h = start_.h_m + w.heave;
+  return at(t, w, EarthTerms{earth.omega_ie_n(y.lat), earth.gravity_n(y.lat, h)});
+}
+
+TruthState Truth::at(double t, const WaveMotion& w, const EarthTerms& et) const {
+  const nav::Earth& earth = nav::Earth::wgs84();
+  const HorizontalKinematics k = trajectory_.kinematics(t);
   const Node y = interpolate(t);
   TruthState s;
   s.t_s = t;
@@ -95,11 +109,11 @@ TruthState Truth::at(double t) const {
   const double sf = std::sin(w.roll), cf = std::cos(w.roll), st = std::sin(w.pitch), ct = std::cos(w.pitch);
   const double dphi = w.roll_rate, dth = w.pitch_rate, dpsi = k.yaw_rate_radps;
   s.w_nb_b_radps = Vec3(dphi - dpsi * st, dth * cf + dpsi * sf * ct, -dth * sf + dpsi * cf * ct);
-  const Vec3 w_ie_n = earth.omega_ie_n(s.position.lat_rad);
+  const Vec3& w_ie_n = et.w_ie_n;
   const Vec3 w_en_n = earth.omega_en_n(s.position.lat_rad, s.position.h_m, s.v_n_mps);
   const Mat3 C_b_n = s.C_n_b.transpose();
   s.w_ib_b_radps = s.w_nb_b_radps + C_b_n * (w_ie_n + w_en_n);
-  const Vec3 f_n = s.a_n_mps2 + (2.0 * w_ie_n + w_en_n).cross(s.v_n_mps) - earth.gravity_n(s.position.lat_rad, s.position.h_m);
+  const Vec3 f_n = s.a_n_mps2 + (2.0 * w_ie_n + w_en_n).cross(s.v_n_mps) - et.g_n;
   s.f_b_mps2 = C_b_n * f_n;
   return s;
 }

@@ -45,10 +45,23 @@ struct TruthState {
 /// C_n_b = Rz(yaw) Ry(pitch) Rx(roll), written out (Groves 2013 sec. 2.2.2).
 Mat3 sim_dcm_from_euler(double roll, double pitch, double yaw);
 
+/// Earth-model terms that vary only with position (lat, h): evaluated once per IMU interval by
+/// the quadrature (their change over 10 ms is linear to 1e-15 and the midpoint rule integrates
+/// a linear change exactly).
+struct EarthTerms {
+  Vec3 w_ie_n = Vec3::Zero();
+  Vec3 g_n = Vec3::Zero();
+};
+
 class Truth {
  public:
   Truth(Trajectory trajectory, Waves waves, const StartPoint& start);
   TruthState at(double t_s) const;
+  /// The same with the wave motion and the Earth terms supplied by the caller.
+  TruthState at(double t_s, const WaveMotion& w, const EarthTerms& e) const;
+  /// Earth rate and normal gravity at the position of time t with the given wave heave.
+  EarthTerms earth_terms(double t_s, double heave_m) const;
+  const Waves& waves() const { return waves_; }
   /// Angular rate w_ib_b and specific force f_b only (the IMU quadrature's integrand).
   void rate_and_force(double t_s, Vec3& w_ib_b, Vec3& f_b) const;
   double duration_s() const { return trajectory_.duration_s(); }

@@ -53,6 +53,41 @@ WaveMotion Waves::motion(double t) const {
   return m;
 }
 
+Waves::OffsetTable Waves::offset_table(const double* off, int n) const {
+  OffsetTable t;
+  t.n = n;
+  for (const Component& c : comps_) {
+    for (int k = 0; k < n; ++k) {
+      t.cos.push_back(std::cos(c.w * off[k]));
+      t.sin.push_back(std::sin(c.w * off[k]));
+    }
+  }
+  return t;
+}
+
+void Waves::motion_at(double t_mid, const OffsetTable& tab, WaveMotion* out) const {
+  const int n = tab.n;
+  for (int k = 0; k < n; ++k) out[k] = WaveMotion{};
+  std::size_t idx = 0;
+  for (const Component& c : comps_) {
+    const double s0 = std::sin(c.w * t_mid + c.phase), c0 = std::cos(c.w * t_mid + c.phase);
+    const double w2 = c.w * c.w;
+    for (int k = 0; k < n; ++k, ++idx) {
+      const double s = s0 * tab.cos[idx] + c0 * tab.sin[idx], co = c0 * tab.cos[idx] - s0 * tab.sin[idx];
+      WaveMotion& m = out[k];
+      m.heave += c.heave_amp * s;
+      m.heave_rate += c.heave_amp * c.w * co;
+      m.heave_accel -= c.heave_amp * w2 * s;
+      m.pitch += c.pitch_amp * co;
+      m.pitch_rate -= c.pitch_amp * c.w * s;
+      m.pitch_accel -= c.pitch_amp * w2 * co;
+      m.roll += c.roll_amp * co;
+      m.roll_rate -= c.roll_amp * c.w * s;
+      m.roll_accel -= c.roll_amp * w2 * co;
+    }
+  }
+}
+
 double Waves::synthesised_hs_m() const {
   double var = 0.0;
   for (const Component& c : comps_) var += 0.5 * c.heave_amp * c.heave_amp;

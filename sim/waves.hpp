@@ -40,6 +40,15 @@ class Waves {
   Waves() = default;
   Waves(const WaveOptions& opt, Rng& rng);
   WaveMotion motion(double t_s) const;
+  /// cos and sin of w_i * offset_k for every component i and offset k (row-major by component).
+  struct OffsetTable {
+    int n = 0;
+    std::vector<double> cos, sin;
+  };
+  OffsetTable offset_table(const double* offsets_s, int n) const;
+  /// Motion at t_mid + offsets[k], k < table.n, with one sin/cos per component (the offsets'
+  /// phase rotations are applied to the phasor at t_mid by the angle-addition formulas).
+  void motion_at(double t_mid_s, const OffsetTable& table, WaveMotion* out) const;
   /// JONSWAP spectral density S(w) in m^2 s / rad for Hs and Tp (DNV-RP-C205 eq. 3.5.5.1).
   static double jonswap(double w_radps, double hs_m, double tp_s, double gamma);
   /// Significant height of the synthesised components, 4 sqrt(sum a^2 / 2).

@@ -31,9 +31,10 @@ Errors reproduce(sim::Scenario sc) {
   const std::int64_t dt = sim::imu_period_ns(sc);
   const std::int64_t end = std::llround(truth.duration_s() * 1e9 / static_cast<double>(dt)) * dt;
   Errors e;
+  const sim::IdealImu ideal(truth, dt);
   const nav::Earth& earth = nav::Earth::wgs84();
   for (std::int64_t t = dt; t <= end; t += dt) {
-    const nav::ImuSample m = sim::ideal_imu_sample(truth, t, dt);
+    const nav::ImuSample m = ideal.sample(t);
     sd.step(m.t, nav::Increments{m.dt_s, m.dtheta_b_rad, m.dvel_b_mps});
     if (t % 1'000'000'000 != 0) continue;  // compare once per second
     const sim::TruthState s = truth.at(static_cast<double>(t) * 1e-9);

@@ -209,7 +209,7 @@ RejectReason decode_wl_json(std::string_view line, MonoTimeNs t_rx_ns, WlMessage
   Collector c;
   bool ok = false;
   try {
-    ok = json::sax_parse(line.begin(), line.end(), &c, nlohmann::detail::input_format_t::json, true);
+    ok = json::sax_parse(line.data(), line.data() + line.size(), &c, nlohmann::detail::input_format_t::json, true);
   } catch (...) {  // allocation failure or a library exception: never crosses the loop
     ok = false;
   }

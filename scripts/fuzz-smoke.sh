@@ -4,12 +4,14 @@
 # first crash, leak or sanitizer report. Generic: any fuzz_* target that the
 # build defines is built and run.
 #   FUZZ_SECONDS  seconds per target (default 20)
+#   FUZZ_MAX_LEN  largest input in bytes (default 4096; seeds are truncated)
 #   FUZZ_JOBS     build parallelism (default: nproc)
 #   NAVD_FUZZ_BUILD_DIR  build directory (default: <repo>/build-fuzz)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${NAVD_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 seconds="${FUZZ_SECONDS:-20}"
+max_len="${FUZZ_MAX_LEN:-4096}"
 jobs="${FUZZ_JOBS:-$(nproc)}"
 
 CC=clang CXX=clang++ cmake -S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
@@ -38,7 +40,7 @@ for t in "${targets[@]}"; do
   fi
   echo "fuzz-smoke: running $t for ${seconds}s"
   log="$build/fuzz-corpus/$t.log"
-  if ! (cd "$build/fuzz-corpus" && "$bin" -max_total_time="$seconds" -print_final_stats=1 \
+  if ! (cd "$build/fuzz-corpus" && "$bin" -max_total_time="$seconds" -max_len="$max_len" -print_final_stats=1 \
         -artifact_prefix="$build/fuzz-corpus/$t-" "$corpus" "${seeds[@]}" >"$log" 2>&1); then
     echo "fuzz-smoke: $t FAILED (see $log)" >&2
     tail -n 30 "$log" >&2

@@ -1,0 +1,122 @@
+// End-to-end: the simulator driving nav::Navigator. A seeded calibration on TRAJ03 converges and
+// its estimate lies inside its own sigma; `navsim run --json` prints the contract's keys.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "sim/run.hpp"
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+sim::Scenario traj03(double a, double b, double g, double k) {
+  sim::Scenario sc;
+  sc.trajectory.name = "traj03";
+  sc.seed = 7;
+  sc.dvl.misalignment_rad = sim::Vec3(a, b, g) * kDeg;
+  sc.dvl.scale_factor = k;
+  return sc;
+}
+
+// Calm water (no waves) so the result does not depend on the core's handling of the lever-arm
+// rate at the DVL's time of validity (see the WavesLeverArm test below). Bounds: 4 sigma per
+// parameter (a 1-in-16000 event per parameter for a consistent Gaussian estimate).
+TEST(Run, SeededCalibrationConvergesInsideSigma) {
+  sim::Scenario sc = traj03(2.5, -1.5, 3.0, 0.05);
+  sc.waves.enabled = false;
+  const sim::RunResult r = sim::run_simulation(sc);
+  std::printf("estimate (%.3f %.3f %.3f) deg sigma (%.3f %.3f %.3f) k %.5f +- %.5f, converged %s at %.0f s, wall %.2f s\n",
+              r.misalignment_est_rad.x() / kDeg, r.misalignment_est_rad.y() / kDeg, r.misalignment_est_rad.z() / kDeg,
+              r.misalignment_sigma_rad.x() / kDeg, r.misalignment_sigma_rad.y() / kDeg, r.misalignment_sigma_rad.z() / kDeg,
+              r.scale_factor_est, r.scale_factor_sigma, r.converged ? "yes" : "no", r.convergence_time_s.value_or(-1),
+              r.wall_s);
+  EXPECT_TRUE(r.converged);
+  for (int i = 0; i < 3; ++i)
+    EXPECT_LT(std::abs(r.misalignment_est_rad[i] - r.misalignment_true_rad[i]), 4.0 * r.misalignment_sigma_rad[i]) << i;
+  EXPECT_LT(std::abs(r.scale_factor_error), 4.0 * r.scale_factor_sigma);
+  EXPECT_LT(r.misalignment_error_norm_deg, 1.0);
+  EXPECT_LT(r.final_horizontal_error_m, 10.0);
+  EXPECT_NEAR(r.distance_m, 2400.0, 1.0);
+}
+
+// Perfect sensors (no noise at all) with waves and zero lever arms: the estimate must be exact
+// up to the filter's linearisation -- any model mismatch between simulator and core shows here.
+TEST(Run, PerfectSensorsNoLeverArmEstimateExactly) {
+  sim::Scenario sc = traj03(2.5, 2.5, 2.5, 0.07);
+  sc.imu.noise = sc.dvl.noise = sc.gnss.noise = sc.depth.noise = false;
+  sc.initial.apply = false;
+  sc.dvl.lever_b_m.setZero();
+  sc.gnss.lever_b_m.setZero();
+  sc.depth.lever_b_m.setZero();
+  const sim::RunResult r = sim::run_simulation(sc);
+  EXPECT_LT(r.misalignment_error_norm_deg, 0.005);
+  EXPECT_LT(std::abs(r.scale_factor_error), 5e-5);
+  EXPECT_LT(r.final_horizontal_error_m, 0.05);
+}
+
+// With waves and the DVL 1.8 m from the IMU, w_nb x l changes by ~0.1 m/s within a wave period;
+// the core evaluates w_nb from the mean rate of the last IMU interval, half an interval before
+// the DVL's time of validity. Measured with perfect sensors: the bias scales with the IMU
+// interval (traj03, (2.5, 2.5, 2.5) deg, 7 %: |error| 0.241 deg at 50 Hz, 0.121 at 100 Hz,
+// 0.012 at 1000 Hz). This test pins the effect so a fix in nav/ shows up (then tighten it).
+TEST(Run, WavesLeverArmRateLagBias) {
+  sim::Scenario sc = traj03(2.5, 2.5, 2.5, 0.07);
+  sc.imu.noise = sc.dvl.noise = sc.gnss.noise = sc.depth.noise = false;
+  sc.initial.apply = false;
+  const sim::RunResult r = sim::run_simulation(sc);
+  std::printf("perfect sensors, waves, lever arm: |misalignment error| %.4f deg, scale factor error %.6f\n",
+              r.misalignment_error_norm_deg, r.scale_factor_error);
+  EXPECT_LT(r.misalignment_error_norm_deg, 0.2);
+  EXPECT_LT(std::abs(r.scale_factor_error), 0.002);
+}
+
+TEST(Run, KnownAndNoneModes) {
+  sim::Scenario sc = traj03(-1.6, 1.5, 2.3, 0.0);
+  sc.gnss.enabled = false;
+  sc.calibration = sim::CalibrationMode::Known;
+  const sim::RunResult known = sim::run_simulation(sc);
+  sc.calibration = sim::CalibrationMode::None;
+  const sim::RunResult none = sim::run_simulation(sc);
+  std::printf("no GNSS, misalignment (-1.6, 1.5, 2.3) deg: max error known %.1f m, none %.1f m; final velocity error "
+              "known %.4f, none %.4f m/s\n",
+              known.max_horizontal_error_m, none.max_horizontal_error_m, known.final_speed_error_mps, none.final_speed_error_mps);
+  EXPECT_FALSE(known.converged);
+  EXPECT_FALSE(known.convergence_time_s.has_value());
+  // The figure-eight closes on itself, so a heading misalignment (2.3 deg) mostly rotates the
+  // dead-reckoned path about the start: the error peaks far from the start (2.3 deg x ~300 m
+  // ~ 12 m, plus the uncalibrated pitch/roll terms) and shrinks again at the end. Known
+  // calibration leaves the initial position and heading errors (3 m, 0.28 deg) only.
+  EXPECT_GT(none.max_horizontal_error_m, 1.5 * known.max_horizontal_error_m);
+  EXPECT_GT(none.final_speed_error_mps, 10.0 * known.final_speed_error_mps);
+}
+
+std::string run_command(const std::string& cmd) {
+  std::string out;
+  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), &pclose);
+  char buf[4096];
+  while (p && fgets(buf, sizeof buf, p.get())) out += buf;
+  return out;
+}
+
+TEST(Run, CliJsonKeys) {
+  const std::string out =
+      run_command(std::string(NAVSIM_EXE) + " run --trajectory traj03 --seed 7 --duration-s 300 --json");
+  const nlohmann::json j = nlohmann::json::parse(out);
+  for (const char* k : {"misalignment_true_deg", "misalignment_est_deg", "misalignment_sigma_deg"}) {
+    ASSERT_TRUE(j.contains(k)) << k;
+    EXPECT_EQ(j[k].size(), 3u) << k;
+  }
+  for (const char* k : {"misalignment_error_norm_deg", "scale_factor_true", "scale_factor_est", "scale_factor_sigma",
+                        "scale_factor_error", "converged", "convergence_time_s", "distance_m", "duration_s",
+                        "final_horizontal_error_m", "wall_s"})
+    EXPECT_TRUE(j.contains(k)) << k;
+  EXPECT_NEAR(j["duration_s"].get<double>(), 300.0, 1e-9);
+  EXPECT_TRUE(j["convergence_time_s"].is_null() || j["convergence_time_s"].is_number());
+}
+
+}  // namespace

@@ -21,7 +21,7 @@ ImuErrorModel::ImuErrorModel(const ImuOptions& opt, std::uint64_t seed)
 }
 
 void ImuErrorModel::gauss_markov(Vec3& b, double sigma, double tau, double dt, Rng& rng) {
-  if (sigma <= 0.0 || tau <= 0.0) {
+  if (sigma <= 0.0 || tau <= 0.0) {  // process switched off: no draws
     b.setZero();
     return;
   }
@@ -38,8 +38,8 @@ nav::ImuSample ImuErrorModel::corrupt(const nav::ImuSample& ideal) {
   s.dvel_b_mps += accel_bias_mps2() * dt + n.accel_vrw_mps_per_sqrt_s * sdt * normal3(rng_);
   gauss_markov(g_gm_, n.gyro_bias_instability_radps, n.gyro_bias_tau_s, dt, rng_);
   gauss_markov(a_gm_, n.accel_bias_instability_mps2, n.accel_bias_tau_s, dt, rng_);
-  g_rw_ += n.gyro_rrw_radps_per_sqrt_s * sdt * normal3(rng_);
-  a_rw_ += n.accel_rrw_mps2_per_sqrt_s * sdt * normal3(rng_);
+  if (n.gyro_rrw_radps_per_sqrt_s > 0.0) g_rw_ += n.gyro_rrw_radps_per_sqrt_s * sdt * normal3(rng_);
+  if (n.accel_rrw_mps2_per_sqrt_s > 0.0) a_rw_ += n.accel_rrw_mps2_per_sqrt_s * sdt * normal3(rng_);
   return s;
 }
 

@@ -72,10 +72,13 @@ HorizontalKinematics Trajectory::kinematics(double t) const {
   const Segment& s = segments_[i];
   const double tau = t - start_s_[i];
   // Speed: u = u0 + (u1 - u0) S(tau / T).
-  const SmoothStep sp = smooth_step(tau / s.duration_s);
   const double du = s.speed_end_mps - s.speed_start_mps;
-  k.speed_mps = s.speed_start_mps + du * sp.value;
-  k.accel_mps2 = du * sp.d1 / s.duration_s;
+  k.speed_mps = s.speed_start_mps;
+  if (du != 0.0) {
+    const SmoothStep sp = smooth_step(tau / s.duration_s);
+    k.speed_mps += du * sp.value;
+    k.accel_mps2 = du * sp.d1 / s.duration_s;
+  }
   // Yaw rate: r S(tau / b) S((T - tau) / b).
   if (s.turn_rate_radps != 0.0) {
     const double b = s.turn_blend_s;

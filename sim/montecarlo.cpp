@@ -228,6 +228,7 @@ void write_montecarlo_report(const Scenario& base, const MonteCarloConfig& cfg, 
                   c.std, c.min, c.max);
     conv_table += row;
   }
+  csv.close();  // flushed before gnuplot reads it
   std::ofstream(dir + "/summary.json") << summary.dump(2) << "\n";
   md << "## Norm of the misalignment-angle error [deg] (paper table " << (cfg.set == 1 ? 3 : 5) << ")\n\n"
      << "| trajectory | mean | std | paper mean | paper std | mean filter sigma (norm) |\n|---|---|---|---|---|---|\n"
@@ -237,6 +238,7 @@ void write_montecarlo_report(const Scenario& base, const MonteCarloConfig& cfg, 
      << "| trajectory | parameter | mean | std | rms | mean sigma | rms / sigma |\n|---|---|---|---|---|---|---|\n"
      << angle_table << "\n## Convergence (calibration manager)\n\n"
      << "| trajectory | converged | mean [s] | std [s] | min [s] | max [s] |\n|---|---|---|---|---|---|\n" << conv_table;
+  md.close();
   // Plots like the paper's figures 8-15: per-run angle and scale-factor errors.
   if (std::system("command -v gnuplot > /dev/null 2>&1") == 0) {
     std::ofstream gp(dir + "/plots.gp");

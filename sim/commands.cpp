@@ -58,17 +58,17 @@ void write_run_plots(const RunResult& r, const std::string& dir) {
   {
     std::ofstream f(dir + "/history.csv");
     f << "t_s,err_n_m,err_e_m,err_d_m,sigma_n_m,sigma_e_m,verr_n_mps,verr_e_mps,verr_d_mps,alpha_deg,beta_deg,gamma_deg,"
-         "alpha_sigma_deg,beta_sigma_deg,gamma_sigma_deg,scale_factor,scale_factor_sigma,heading_error_deg\n";
+         "alpha_sigma_deg,beta_sigma_deg,gamma_sigma_deg,scale_factor,scale_factor_sigma,heading_error_deg,truth_n_m,truth_e_m\n";
     char line[512];
     for (const RunSample& s : r.history) {
-      std::snprintf(line, sizeof line, "%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.6f,%.6f,%.5f\n",
+      std::snprintf(line, sizeof line, "%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.5f,%.6f,%.6f,%.5f,%.3f,%.3f\n",
                     s.t_s, s.position_error_ned_m.x(), s.position_error_ned_m.y(), s.position_error_ned_m.z(),
                     s.sigma_position_ned_m.x(), s.sigma_position_ned_m.y(), s.velocity_error_ned_mps.x(),
                     s.velocity_error_ned_mps.y(), s.velocity_error_ned_mps.z(), s.misalignment_est_rad.x() * kRadToDeg,
                     s.misalignment_est_rad.y() * kRadToDeg, s.misalignment_est_rad.z() * kRadToDeg,
                     s.misalignment_sigma_rad.x() * kRadToDeg, s.misalignment_sigma_rad.y() * kRadToDeg,
                     s.misalignment_sigma_rad.z() * kRadToDeg, s.scale_factor_est, s.scale_factor_sigma,
-                    s.heading_error_rad * kRadToDeg);
+                    s.heading_error_rad * kRadToDeg, s.truth_ned_m.x(), s.truth_ned_m.y());
       f << line;
     }
   }
@@ -88,6 +88,9 @@ void write_run_plots(const RunResult& r, const std::string& dir) {
      << "plot " << h << " using 1:10 with lines lc 1 title 'alpha', '' using 1:11 with lines lc 2 title 'beta', "
      << "'' using 1:12 with lines lc 3 title 'gamma', " << t.x() << " dt 2 lc 1 notitle, " << t.y() << " dt 2 lc 2 notitle, "
      << t.z() << " dt 2 lc 3 notitle\n"
+     << "set output '" << dir << "/track.png'\nset title 'true track (" << r.trajectory << ")'\nset xlabel 'east [m]'\n"
+     << "set ylabel 'north [m]'\nset size ratio -1\nplot " << h << " using 20:19 with lines notitle\nset size noratio\n"
+     << "set xlabel 'time [s]'\n"
      << "set output '" << dir << "/scale_factor.png'\nset title 'DVL scale factor estimate (dashed: truth)'\nset ylabel '-'\n"
      << "plot " << h << " using 1:16 with lines title 'k', " << r.scale_factor_true << " dt 2 notitle, "
      << "'' using 1:($16+$17) with lines dt 3 lc 1 title '+-sigma', '' using 1:($16-$17) with lines dt 3 lc 1 notitle\n";

@@ -76,8 +76,9 @@ class Feeder {
   std::size_t g_ = 0, gv_ = 0, d_ = 0, z_ = 0;
 };
 
-RunSample sample(const nav::Solution& sol, const TruthState& s) {
+RunSample sample(const nav::Solution& sol, const TruthState& s, const nav::Geodetic& start) {
   RunSample r;
+  r.truth_ned_m = nav::Earth::wgs84().ned_from_geodetic(start, s.position);
   r.t_s = s.t_s;
   r.position_error_ned_m = nav::Earth::wgs84().ned_from_geodetic(s.position, sol.position);
   r.velocity_error_ned_mps = sol.velocity_n_mps - s.v_n_mps;
@@ -119,13 +120,14 @@ RunResult run_simulation(const Scenario& sc, const RunOptions& opt) {
   r.seed = sc.seed;
   r.mode = sc.calibration;
   Feeder feeder(st, nav);
+  const nav::Geodetic start = truth.at(0.0).position;
   const std::int64_t hist_ns = opt.history_interval_s > 0 ? std::llround(opt.history_interval_s * 1e9) : 0;
   for (const nav::ImuSample& s : st.imu) {
     nav.propagate(s);
     feeder.deliver_until(s.t);
     const bool last = &s == &st.imu.back();
     if ((hist_ns > 0 && s.t.ns % hist_ns == 0) || last || s.t.ns % 1'000'000'000 == 0) {
-      const RunSample rs = sample(nav.solution(), truth.at(s.t.s()));
+      const RunSample rs = sample(nav.solution(), truth.at(s.t.s()), start);
       r.max_horizontal_error_m = std::max(r.max_horizontal_error_m, rs.position_error_ned_m.head<2>().norm());
       if (hist_ns > 0 && (s.t.ns % hist_ns == 0 || last)) r.history.push_back(rs);
       if (last) {

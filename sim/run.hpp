@@ -34,6 +34,7 @@ struct RunSample {
   double scale_factor_est = 0.0;
   double scale_factor_sigma = 0.0;
   double heading_error_rad = 0.0;
+  Vec3 truth_ned_m = Vec3::Zero();  ///< true position relative to the start (for the track plot)
 };
 
 struct RunResult {

@@ -9,7 +9,7 @@ set(SIM_CORE_SOURCES
   cli_options.cpp)
 # run/montecarlo need nav::Navigator (nav/navigator.cpp); added once the core provides it.
 if(EXISTS "${PROJECT_SOURCE_DIR}/nav/calibration_manager.hpp" AND EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/commands.cpp")
-  list(APPEND SIM_CORE_SOURCES run.cpp montecarlo.cpp commands.cpp)
+  list(APPEND SIM_CORE_SOURCES run.cpp montecarlo.cpp commands.cpp paper_reports.cpp)
   set(SIM_HAS_RUN ON)
 endif()
 list(TRANSFORM SIM_CORE_SOURCES PREPEND "${CMAKE_CURRENT_SOURCE_DIR}/")
@@ -24,7 +24,7 @@ target_include_directories(sim PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sim PUBLIC nav tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json CLI11::CLI11
                       Threads::Threads PRIVATE navd_warnings)
 if(SIM_HAS_RUN)
-  target_compile_definitions(sim PUBLIC NAVSIM_HAS_RUN=1)
+  target_compile_definitions(sim PUBLIC NAVSIM_HAS_RUN=1 PRIVATE NAVD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config/sim")
 endif()
 
 add_executable(navsim ${CMAKE_CURRENT_SOURCE_DIR}/navsim_main.cpp)

@@ -8,6 +8,7 @@
 
 #include "sim/cli_options.hpp"
 #include "sim/montecarlo.hpp"
+#include "sim/paper_reports.hpp"
 
 namespace sim {
 
@@ -172,6 +173,27 @@ void register_run_commands(CLI::App& app) {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::fprintf(stderr, "navsim montecarlo: %zu runs in %.1f s -> %s/summary.{json,md}, runs.csv\n", runs.size(), wall,
                  ma->cfg.out_dir.c_str());
+  });
+
+  struct ReportArgs {
+    CliOverrides o;
+    std::string out_dir;
+  };
+  auto ce = std::make_shared<ReportArgs>();
+  CLI::App* cec = app.add_subcommand("calibration-effect", "paper figures 3-4: navigation with and without calibration, no GNSS");
+  add_scenario_options(*cec, ce->o);
+  cec->add_option("--out", ce->out_dir, "directory for JSON and plots");
+  cec->callback([ce] {
+    if (ce->o.scenario_file.empty()) ce->o.scenario_file = std::string(NAVD_CONFIG_DIR) + "/calibration-effect.toml";
+    std::cout << calibration_effect(build_scenario(ce->o), ce->out_dir).dump(2) << std::endl;
+  });
+  auto ou = std::make_shared<ReportArgs>();
+  CLI::App* ouc = app.add_subcommand("outage", "paper tables 9-11: two GNSS outages with and without calibration");
+  add_scenario_options(*ouc, ou->o);
+  ouc->add_option("--out", ou->out_dir, "directory for outage.json, outage.md and plots");
+  ouc->callback([ou] {
+    if (ou->o.scenario_file.empty()) ou->o.scenario_file = std::string(NAVD_CONFIG_DIR) + "/outage.toml";
+    std::cout << outage_report(build_scenario(ou->o), ou->out_dir).dump(2) << std::endl;
   });
 }
 

@@ -17,8 +17,8 @@
 namespace {
 
 // Every protocol navdecode documents; some may not be built yet.
-const std::vector<std::string> kKnownProtocols = {"kvh1750", "nmea",          "wl-dvl",
-                                                  "wl-dvl-serial", "pd6", "depth-prvat"};
+const std::vector<std::string> kKnownProtocols = {"kvh1750", "nmea",        "wl-dvl",      "wl-dvl-serial",
+                                                  "pd6",     "depth-prvat", "depth-keller"};
 
 std::int64_t monotonic_ns() {
   timespec ts{};

@@ -2,10 +2,14 @@
 // on the same stream), split reads, garbage, bad checksums, implausible values.
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "drivers/common/crc.hpp"
+#include "drivers/depth/keller.hpp"
 #include "drivers/depth/prvat.hpp"
 
 using namespace drivers;
@@ -127,6 +131,97 @@ TEST(Prvat, RoundTripRandom) {
     EXPECT_NEAR(*d.altitude_m, *m.altitude_m, 0.005 + 1e-9);
     EXPECT_NEAR(*d.pressure_pa, *m.pressure_pa, 0.5 + 1e-6);  // 1e-4 dbar = 1 Pa resolution
   }
+}
+
+}  // namespace
+
+// ---- Keller bus function 73 ----------------------------------------------
+
+namespace {
+
+struct KOut {
+  std::vector<KellerMessage> msgs;
+  RejectCounters counters;
+};
+
+KOut krun(const std::vector<std::uint8_t>& bytes, std::size_t cut = SIZE_MAX, KellerOptions opt = {}) {
+  KellerParser p(opt);
+  KOut o;
+  const std::size_t c = std::min(cut, bytes.size());
+  const std::span<const std::uint8_t> all(bytes);
+  for (auto part : {all.first(c), all.subspan(c)})
+    p.feed({part, 3}, [&](const KellerMessage& m) { o.msgs.push_back(m); });
+  p.finish();
+  o.counters = p.counters();
+  return o;
+}
+
+std::vector<std::uint8_t> cat(std::initializer_list<std::span<const std::uint8_t>> parts) {
+  std::vector<std::uint8_t> v;
+  for (auto p : parts) v.insert(v.end(), p.begin(), p.end());
+  return v;
+}
+
+TEST(Keller, RequestLayoutAndCrcHighByteFirst) {
+  const auto req = encode_keller_f73_request(1, KellerChannel::p1);
+  EXPECT_EQ(req[0], 1);
+  EXPECT_EQ(req[1], 73);
+  EXPECT_EQ(req[2], 1);
+  const std::uint16_t crc = Crc16Modbus::compute(std::span<const std::uint8_t>(req.data(), 3));
+  EXPECT_EQ(req[3], crc >> 8);
+  EXPECT_EQ(req[4], crc & 0xFF);
+}
+
+TEST(Keller, ReplyDecodesToPressureAndDepth) {
+  const auto rep = encode_keller_f73_reply(1, 2.01843f, 0x00);
+  const KOut o = krun({rep.begin(), rep.end()});
+  ASSERT_EQ(o.msgs.size(), 1u);
+  const auto& k = std::get<KellerReading>(o.msgs[0]);
+  EXPECT_EQ(k.address, 1);
+  EXPECT_FLOAT_EQ(k.value, 2.01843f);
+  EXPECT_NEAR(*k.pressure_pa, 201843.0, 0.05);
+  EXPECT_NEAR(*k.depth_m, (201843.0 - 101325.0) / (1025.0 * 9.80665), 1e-5);
+}
+
+TEST(Keller, SplitGarbageCorruptionException) {
+  const auto a = encode_keller_f73_reply(1, 1.5f, 0);
+  auto bad = encode_keller_f73_reply(1, 1.6f, 0);
+  bad[4] ^= 0x10;
+  const std::uint8_t exc_body[3] = {1, 73 | 0x80, 2};
+  const std::uint16_t crc = Crc16Modbus::compute(std::span<const std::uint8_t>(exc_body, 3));
+  const std::uint8_t exc[5] = {1, 73 | 0x80, 2, static_cast<std::uint8_t>(crc >> 8), static_cast<std::uint8_t>(crc)};
+  const std::uint8_t junk[4] = {0xFF, 0xFE, 0x00, 0x13};
+  const auto stream = cat({junk, a, bad, exc, a});
+  for (std::size_t c = 0; c <= stream.size(); ++c) {
+    const KOut o = krun(stream, c);
+    ASSERT_EQ(o.msgs.size(), 3u) << c;
+    EXPECT_TRUE(std::holds_alternative<KellerException>(o.msgs[1])) << c;
+    EXPECT_EQ(std::get<KellerException>(o.msgs[1]).code, 2);
+    EXPECT_EQ(o.counters.count(RejectReason::bad_checksum), 1u) << c;
+  }
+}
+
+TEST(Keller, ImplausibleAndTruncated) {
+  const auto nan = encode_keller_f73_reply(1, std::numeric_limits<float>::quiet_NaN(), 0);
+  EXPECT_EQ(krun({nan.begin(), nan.end()}).counters.count(RejectReason::implausible_value), 1u);
+  const auto big = encode_keller_f73_reply(1, 5000.0f, 0);
+  EXPECT_EQ(krun({big.begin(), big.end()}).counters.count(RejectReason::implausible_value), 1u);
+  const auto ok = encode_keller_f73_reply(1, 1.0f, 0);
+  const KOut t = krun({ok.begin(), ok.begin() + 6});
+  EXPECT_TRUE(t.msgs.empty());
+  EXPECT_EQ(t.counters.count(RejectReason::bad_length), 1u);
+}
+
+TEST(Keller, AddressFilterAndTemperatureChannel) {
+  const auto rep = encode_keller_f73_reply(5, 21.5f, 0);
+  KellerOptions opt;
+  opt.address = 5;
+  opt.channel = KellerChannel::t;
+  const KOut o = krun({rep.begin(), rep.end()}, SIZE_MAX, opt);
+  ASSERT_EQ(o.msgs.size(), 1u);
+  EXPECT_FALSE(std::get<KellerReading>(o.msgs[0]).depth_m);
+  opt.address = 6;
+  EXPECT_TRUE(krun({rep.begin(), rep.end()}, SIZE_MAX, opt).msgs.empty());
 }
 
 }  // namespace

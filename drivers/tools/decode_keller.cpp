@@ -1,0 +1,40 @@
+// navdecode adapter: --protocol depth-keller (Keller bus function 73 replies,
+// channel P1 assumed, depth with the default DepthConfig).
+#include "drivers/depth/keller.hpp"
+#include "drivers/tools/decoders.hpp"
+
+namespace drivers::tools {
+namespace {
+
+nlohmann::json opt(const std::optional<double>& v) { return v ? nlohmann::json(*v) : nlohmann::json(nullptr); }
+
+struct Visitor {
+  nlohmann::json operator()(const std::monostate&) const { return {{"type", "none"}}; }
+  nlohmann::json operator()(const depth::KellerReading& k) const {
+    return {{"type", "keller"}, {"address", k.address}, {"channel", static_cast<int>(k.channel)},
+            {"value", k.value}, {"status", k.status}, {"pressure_pa", opt(k.pressure_pa)},
+            {"depth_m", opt(k.depth_m)}};
+  }
+  nlohmann::json operator()(const depth::KellerException& e) const {
+    return {{"type", "keller_exception"}, {"address", e.address}, {"code", e.code}};
+  }
+};
+
+class KellerDecoder final : public Decoder {
+ public:
+  void feed(std::span<const std::uint8_t> bytes, std::int64_t t_rx_ns, const Emit& emit) override {
+    parser_.feed({bytes, t_rx_ns}, [&](const depth::KellerMessage& m) { emit(std::visit(Visitor{}, m)); });
+  }
+  void finish(const Emit&) override { parser_.finish(); }
+  nlohmann::json stats() const override { return counters_json(parser_.counters()); }
+
+ private:
+  depth::KellerParser parser_;
+};
+
+std::unique_ptr<Decoder> make(const DecodeOptions&) { return std::make_unique<KellerDecoder>(); }
+
+}  // namespace
+}  // namespace drivers::tools
+
+NAVD_REGISTER_DECODER("depth-keller", "Keller bus F73 replies (CRC-16/MODBUS), channel P1", &drivers::tools::make)

@@ -98,7 +98,7 @@ TEST(Navdecode, GarbageExitsZeroForEveryProtocol) {
   for (auto& c : junk) c = static_cast<char>(rng());
   junk += "$GPGGA,1*00\r\n{\"type\":\"velocity\"}\n:BI,1\r\n";
   const std::string f = temp_file(junk);
-  for (const char* p : {"nmea", "wl-dvl", "wl-dvl-serial", "pd6", "depth-prvat"}) {
+  for (const char* p : {"nmea", "wl-dvl", "wl-dvl-serial", "pd6", "depth-prvat", "depth-keller", "kvh1750"}) {
     const Result r = run(std::string("-p ") + p + " --chunk 3 " + f);
     if (r.status == 2) continue;  // not built into this binary
     EXPECT_EQ(r.status, 0) << p;

@@ -166,7 +166,10 @@ class Collector final : public nlohmann::json_sax<json> {
     if (in_transducer()) {
       WlTransducer& t = cur_t();
       switch (tkey_) {
-        case TKey::id: t.id = static_cast<std::int32_t>(x); break;
+        case TKey::id:  // zero-based 0..3; anything else (or a fraction) is corrupt
+          if (!(x >= 0 && x <= 255) || x != std::floor(x)) bad = true;
+          else t.id = static_cast<std::int32_t>(x);
+          break;
         case TKey::velocity: t.velocity_mps = x; break;
         case TKey::distance: t.distance_m = x; break;
         case TKey::rssi: t.rssi_dbm = x; break;

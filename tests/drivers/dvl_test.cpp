@@ -124,6 +124,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadJson{"cov_shape", R"({"type":"velocity","vx":0,"vy":0,"vz":0,"fom":0.01,"velocity_valid":true,"covariance":[[1,0],[0,1]]})", RejectReason::malformed},
         BadJson{"vx_string", R"({"type":"velocity","vx":"0.1","vy":0,"vz":0,"fom":0.01,"velocity_valid":true})", RejectReason::malformed},
         BadJson{"unknown_type", R"({"type":"imu","x":1})", RejectReason::unknown_sentence},
+        BadJson{"huge_transducer_id", R"({"type":"velocity","vx":0,"vy":0,"vz":0,"fom":0.01,"velocity_valid":true,"transducers":[{"id":3.8e13}]})", RejectReason::malformed},  // found by fuzz_wl_json
         BadJson{"five_transducers", R"({"type":"velocity","vx":0,"vy":0,"vz":0,"fom":0.01,"velocity_valid":true,"transducers":[{},{},{},{},{}]})", RejectReason::malformed}),
     [](const auto& i) { return std::string(i.param.name); });
 

@@ -55,6 +55,7 @@ void EskfCore::reset(const NavState& s, const Vec3& sp, const Vec3& sv, const Ve
   }
   Phi_.setIdentity();
   phi_dt_s_ = 0.0;
+  have_prev_rate_ = false;
   history_size_ = 0;
   history_head_ = 0;
   push_history();
@@ -82,7 +83,14 @@ StepStatus EskfCore::propagate(const ImuSample& s) {
     return StepStatus::RejectedNumerical;
   }
   current_.nav = after;
-  current_.gyro_raw_radps = s.dtheta_b_rad / dt;
+  // Lever-arm terms need the rate at the time of validity t, not the interval average (which
+  // is the rate at t - dt/2): extrapolate linearly from the last two interval averages. Under
+  // wave motion (0.06 rad/s^2) the average lags by ~3e-4 rad/s, i.e. 0.5 mm/s on a 1.8 m DVL
+  // lever arm, which biased the roll misalignment by ~0.1 deg in simulation.
+  const Vec3 avg_rate = s.dtheta_b_rad / dt;
+  current_.gyro_raw_radps = have_prev_rate_ ? Vec3(avg_rate + 0.5 * (avg_rate - prev_avg_rate_)) : avg_rate;
+  prev_avg_rate_ = avg_rate;
+  have_prev_rate_ = true;
   last_f_b_ = inc.dvel_b_mps / dt;
   last_dt_s_ = dt;
 

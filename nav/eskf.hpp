@@ -89,6 +89,8 @@ class EskfCore {
   double last_dt_s_ = 0.01;
   Vec3 last_f_b_ = Vec3::Zero();
   std::uint64_t numerical_resets_ = 0;
+  Vec3 prev_avg_rate_ = Vec3::Zero();
+  bool have_prev_rate_ = false;
   Mat3 gravity_jacobian_ = Mat3::Zero();
   Geodetic gravity_jacobian_at_{1e9, 0.0, 0.0};  ///< forces a first evaluation
 };

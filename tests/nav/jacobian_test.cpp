@@ -35,23 +35,6 @@ Whole perturb(const Whole& x, const StateVec& dx) {
   return y;
 }
 
-/// y (-) x: the error that takes estimate x to truth y (inverse of perturb, radii at x).
-StateVec difference(const Whole& y, const Whole& x) {
-  StateVec d;
-  const Radii r = Earth::wgs84().radii(x.p.lat_rad);
-  d.segment<3>(kPos) = Vec3((y.p.lat_rad - x.p.lat_rad) * (r.meridian_m + x.p.h_m),
-                            (y.p.lon_rad - x.p.lon_rad) * (r.prime_vertical_m + x.p.h_m) * std::cos(x.p.lat_rad),
-                            -(y.p.h_m - x.p.h_m));
-  d.segment<3>(kVel) = y.v - x.v;
-  d.segment<3>(kAtt) = rotvec_from_quat(y.q * x.q.conjugate());
-  d.segment<3>(kGyroBias) = y.bg - x.bg;
-  d.segment<3>(kAccelBias) = y.ba - x.ba;
-  d.segment<3>(kDvlMis) = y.mis - x.mis;
-  d(kDvlScale) = y.k - x.k;
-  d.segment<3>(kGnssBias) = y.gb - x.gb;
-  return d;
-}
-
 constexpr double kTauG = 3600.0, kTauA = 1800.0, kTauGnss = 300.0;
 
 /// Continuous nonlinear INS dynamics driven by the measured rate/specific force (Groves 2013

@@ -1,0 +1,65 @@
+// The per-sample path allocates nothing: global operator new is counted while the filter runs
+// IMU steps and every kind of update.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "simple_scenario.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace nav;
+using namespace navtest;
+
+TEST(Allocation, NoHeapAllocationPerSampleOrUpdate) {
+  SimpleScenario sc;
+  const NavigatorConfig cfg = simple_config(sc);
+  SimpleGenerator gen(sc, cfg.imu, 3);
+  Navigator nav(cfg);
+  nav.initialize(perturbed_start(gen.truth(), gen));
+  nav.calibration().start_calibration(gen.truth().t);
+  // Pre-generate so the generator's own work is outside the counted region.
+  std::vector<ImuSample> imu;
+  std::vector<DvlVelocity> dvl;
+  std::vector<GnssPosition> gnss;
+  for (int k = 1; k <= 3000; ++k) {
+    imu.push_back(gen.step());
+    if (k % 20 == 0) dvl.push_back(gen.dvl(cfg.dvl));
+    if (k % 100 == 0) gnss.push_back(gen.gnss());
+  }
+  const long before = g_allocations.load();
+  for (int k = 1; k <= 3000; ++k) {
+    nav.propagate(imu[static_cast<std::size_t>(k - 1)]);
+    if (k % 20 == 0) nav.update(dvl[static_cast<std::size_t>(k / 20 - 1)]);
+    if (k % 100 == 0) {
+      const GnssPosition& g = gnss[static_cast<std::size_t>(k / 100 - 1)];
+      nav.update(g);
+      GnssVelocity v;
+      v.t_valid = g.t_valid;
+      v.v_n_mps = nav.solution().velocity_n_mps;
+      nav.update(v);
+      GnssHeading h;
+      h.t_valid = g.t_valid;
+      h.heading_rad = nav.solution().rpy_rad.z();
+      nav.update(h);
+      Depth d;
+      d.t_valid = g.t_valid;
+      d.depth_m = -nav.solution().position.h_m;
+      nav.update(d);
+    }
+  }
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_GT(nav.solution().counters.count(MeasurementKind::Dvl, UpdateStatus::Accepted), 100u);
+}

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "sim/montecarlo.hpp"
+#include "sim/paper_reports.hpp"
 #include "sim/run.hpp"
 
 namespace {
@@ -93,6 +95,61 @@ TEST(Run, KnownAndNoneModes) {
   // calibration leaves the initial position and heading errors (3 m, 0.28 deg) only.
   EXPECT_GT(none.max_horizontal_error_m, 1.5 * known.max_horizontal_error_m);
   EXPECT_GT(none.final_speed_error_mps, 10.0 * known.final_speed_error_mps);
+}
+
+// Each run's seed depends on (master seed, trajectory, run index) only: the thread count and
+// scheduling must not change any number.
+TEST(MonteCarlo, ReproducibleAcrossThreadCounts) {
+  sim::Scenario base;
+  base.duration_s = 60.0;
+  sim::MonteCarloConfig c;
+  c.set = 2;
+  c.runs = 3;
+  c.trajectories = {"traj01", "traj03"};
+  c.progress = false;
+  c.threads = 1;
+  const auto a = sim::run_montecarlo(base, c);
+  c.threads = 3;
+  const auto b = sim::run_montecarlo(base, c);
+  ASSERT_EQ(a.size(), 6u);
+  ASSERT_EQ(b.size(), 6u);
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    EXPECT_EQ(a[i].seed, b[i].seed);
+    EXPECT_EQ(a[i].misalignment_est_rad, b[i].misalignment_est_rad);
+    EXPECT_EQ(a[i].scale_factor_est, b[i].scale_factor_est);
+    EXPECT_EQ(a[i].final_horizontal_error_m, b[i].final_horizontal_error_m);
+  }
+  // Set 2 draws: fixed (2.5, 2.5, 2.5) deg and 7 %, speed within [1.3, 2.0] m/s.
+  const sim::Scenario s = sim::montecarlo_scenario(base, 2, "traj02", 4, 1);
+  EXPECT_NEAR(s.dvl.misalignment_rad.x(), 2.5 * kDeg, 1e-15);
+  EXPECT_EQ(s.dvl.scale_factor, 0.07);
+  EXPECT_GE(s.trajectory.speed_mps, 1.3);
+  EXPECT_LE(s.trajectory.speed_mps, 2.0);
+  const sim::Scenario s1 = sim::montecarlo_scenario(base, 1, "traj02", 4, 1);
+  EXPECT_LE(s1.dvl.misalignment_rad.cwiseAbs().maxCoeff(), 5.0 * kDeg);
+  EXPECT_NE(s1.seed, sim::montecarlo_scenario(base, 1, "traj02", 5, 1).seed);
+}
+
+// Outage statistics from a synthetic history: a linear drift of 1 m per 100 s north while
+// moving east at 1 m/s.
+TEST(PaperReports, OutageStatistics) {
+  sim::Scenario sc;
+  sc.gnss.outages = {{100.0, 200.0}};
+  sim::RunResult r;
+  for (int t = 0; t <= 400; ++t) {
+    sim::RunSample s;
+    s.t_s = t;
+    s.truth_ned_m = sim::Vec3(0, t, 0);
+    s.position_error_ned_m = sim::Vec3(t >= 100 && t <= 300 ? (t - 100) * 0.01 : 0.0, 0, 0);
+    s.velocity_error_ned_mps = sim::Vec3(0.01, 0, 0);
+    r.history.push_back(s);
+  }
+  const auto o = sim::outage_stats(sc, r);
+  ASSERT_EQ(o.size(), 1u);
+  EXPECT_NEAR(o[0].max_north_error_m, 2.0, 1e-12);
+  EXPECT_NEAR(o[0].distance_m, 200.0, 1e-9);
+  EXPECT_NEAR(o[0].error_percent_of_distance, 1.0, 1e-9);
+  EXPECT_NEAR(o[0].velocity_error_norm_std_mps, 0.0, 1e-12);
 }
 
 std::string run_command(const std::string& cmd) {

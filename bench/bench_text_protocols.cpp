@@ -1,10 +1,13 @@
 // Throughput of the text-protocol parsers (MB/s via bytes_per_second, and
 // ns per decoded message via the "ns_per_msg" counter). Target: >= 100 MB/s
 // each. Inputs are realistic streams built in memory (no file I/O timed).
+// Note: Google Benchmark prints the inverted-rate counter with an "s"
+// suffix; the number of "ns_per_msg" is nanoseconds per message.
 #include <benchmark/benchmark.h>
 
 #include <string>
 
+#include "drivers/depth/keller.hpp"
 #include "drivers/depth/prvat.hpp"
 #include "drivers/dvl/pd6.hpp"
 #include "drivers/dvl/wl_json.hpp"
@@ -109,6 +112,11 @@ std::string prvat_stream() {
   return repeat_to_size(drivers::depth::encode_prvat(m));
 }
 
+std::string keller_stream() {
+  const auto f = drivers::depth::encode_keller_f73_reply(1, 2.01843f, 0);
+  return repeat_to_size(std::string(f.begin(), f.end()));
+}
+
 template <class Parser>
 void run_parser(benchmark::State& state, const std::string& text) {
   const std::span<const std::uint8_t> bytes(reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
@@ -140,6 +148,8 @@ void BM_WlSerial(benchmark::State& s) { static const auto t = wl_serial_stream()
 void BM_Pd6(benchmark::State& s) { static const auto t = pd6_stream(); run_parser<drivers::dvl::Pd6Parser>(s, t); }
 void BM_DepthPrvat(benchmark::State& s) { static const auto t = prvat_stream(); run_parser<drivers::depth::DepthParser>(s, t); }
 
+void BM_DepthKeller(benchmark::State& s) { static const auto t = keller_stream(); run_parser<drivers::depth::KellerParser>(s, t); }
+
 void BM_NmeaEncodeGga(benchmark::State& state) {
   drivers::nmea::Gga g;
   g.utc = drivers::nmea::TimeOfDay{36000LL * 1'000'000'000LL};
@@ -161,5 +171,6 @@ BENCHMARK(BM_WlJson)->Arg(4096)->Arg(64);
 BENCHMARK(BM_WlSerial)->Arg(4096)->Arg(64);
 BENCHMARK(BM_Pd6)->Arg(4096)->Arg(64);
 BENCHMARK(BM_DepthPrvat)->Arg(4096)->Arg(64);
+BENCHMARK(BM_DepthKeller)->Arg(4096)->Arg(64);
 BENCHMARK(BM_NmeaEncodeGga);
 BENCHMARK_MAIN();

@@ -23,6 +23,7 @@ const char* to_string(CalibrationReason r) {
     case CalibrationReason::NotAligned: return "ins_not_fine_aligned";
     case CalibrationReason::NoGnss: return "no_gnss";
     case CalibrationReason::GnssReacquiring: return "gnss_reacquiring";
+    case CalibrationReason::GnssPoorQuality: return "gnss_poor_quality";
     case CalibrationReason::NoBottomLock: return "no_bottom_lock";
     case CalibrationReason::SigmaAboveThreshold: return "sigma_above_threshold";
     case CalibrationReason::NotStable: return "estimate_not_stable";
@@ -180,12 +181,18 @@ void CalibrationManager::on_measurement(MeasurementKind kind, UpdateStatus st, T
   }
 }
 
+void CalibrationManager::on_gnss_quality(int satellites, double hdop) {
+  gnss_quality_ok_ = !(satellites >= 0 && satellites < cfg_.min_satellites) && !(hdop >= 0 && hdop > cfg_.max_hdop);
+}
+
 void CalibrationManager::update_preconditions(const Solution& sol) {
   CalibrationReason why = CalibrationReason::None;
   if (sol.phase != AlignPhase::Navigating) {
     why = CalibrationReason::NotAligned;
   } else if (!seen_gnss_ || seconds_between(last_gnss_, sol.t) > cfg_.aiding_gap_s) {
     why = CalibrationReason::NoGnss;
+  } else if (!gnss_quality_ok_) {
+    why = CalibrationReason::GnssPoorQuality;
   } else if (gnss_gap_ && seconds_between(gnss_gap_end_, sol.t) < cfg_.gnss_reacquire_distrust_s) {
     why = CalibrationReason::GnssReacquiring;
   } else if (!seen_dvl_ || seconds_between(last_dvl_, sol.t) > cfg_.aiding_gap_s) {
@@ -334,6 +341,7 @@ const char* CalibrationManager::next_instruction() const {
     case CalibrationReason::NotAligned: return "Wait: INS alignment not finished";
     case CalibrationReason::NoGnss: return "Wait: no GNSS fix (keep the antenna above water)";
     case CalibrationReason::GnssReacquiring: return "Wait: GNSS just returned, letting it settle";
+    case CalibrationReason::GnssPoorQuality: return "Wait: GNSS quality too low (satellites / HDOP)";
     case CalibrationReason::NoBottomLock: return "Wait: DVL has no bottom lock (check altitude)";
     default: break;
   }

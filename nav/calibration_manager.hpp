@@ -25,6 +25,7 @@ enum class CalibrationReason : std::uint8_t {
   NotAligned,            ///< INS not in fine alignment yet
   NoGnss,                ///< no accepted GNSS position within aiding_gap_s
   GnssReacquiring,       ///< GNSS just returned after a gap: distrusted for a while
+  GnssPoorQuality,       ///< too few satellites or HDOP too high
   NoBottomLock,          ///< no valid DVL velocity within aiding_gap_s
   SigmaAboveThreshold,   ///< a required parameter's sigma is still above its threshold
   NotStable,             ///< sigma fine but the estimate still moves more than the band
@@ -110,6 +111,8 @@ class CalibrationManager {
   /// Called by the Navigator after every IMU step and every measurement.
   void on_step(const Solution& sol);
   void on_measurement(MeasurementKind kind, UpdateStatus status, Time t);
+  /// GNSS quality of the latest fix (satellites and HDOP as reported; -1 = unknown).
+  void on_gnss_quality(int satellites, double hdop);
 
   const CalibrationStatus& status() const { return status_; }
   CalibrationMode mode() const { return status_.mode; }
@@ -137,6 +140,7 @@ class CalibrationManager {
   Time last_dvl_;
   Time gnss_gap_end_;
   bool seen_gnss_ = false, seen_dvl_ = false, gnss_gap_ = false;
+  bool gnss_quality_ok_ = true;
   std::array<ParameterVerdict, 4> verdict_{};
 };
 

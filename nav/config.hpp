@@ -75,8 +75,12 @@ struct CalibrationConfig {
   Vec3 prior_sigma_misalignment_rad = Vec3::Constant(5.0 * kDegToRad);  ///< calibrate-mode restart
   double prior_sigma_scale_factor = 0.10;
   /// Convergence: sigma below these...
-  Vec3 converged_sigma_misalignment_rad = Vec3(1.0 * kDegToRad, 0.1 * kDegToRad, 0.15 * kDegToRad);
-  double converged_sigma_scale_factor = 0.0015;
+  /// Defaults: Exail's professional acceptance (heading 0.1 deg, scale factor 0.1 %) for gamma and
+  /// k, the same 0.1 deg for pitch (beta), 0.5 deg for the weakly observable roll (alpha). On the
+  /// paper's 2400 m figure-eight with 10 m white GNSS positions the filter reaches ~0.04 deg,
+  /// ~0.005 deg and ~0.05 % (docs/results.md), so these are reachable with margin.
+  Vec3 converged_sigma_misalignment_rad = Vec3(0.5 * kDegToRad, 0.1 * kDegToRad, 0.1 * kDegToRad);
+  double converged_sigma_scale_factor = 0.001;
   /// ...and estimate stable (max - min within the window below these).
   double stable_window_s = 120.0;
   Vec3 stable_band_misalignment_rad = Vec3(0.5 * kDegToRad, 0.05 * kDegToRad, 0.05 * kDegToRad);
@@ -90,6 +94,10 @@ struct CalibrationConfig {
   double gnss_reacquire_distrust_s = 30.0;
   /// Gaps longer than this pause the estimation (GNSS or DVL bottom lock).
   double aiding_gap_s = 3.0;
+  /// GNSS quality needed to collect (Applanix POS MV goes dormant below 5 satellites or PDOP 4.5;
+  /// NMEA gives HDOP, so we bound that). Unknown values (-1) do not block.
+  int min_satellites = 5;
+  double max_hdop = 4.0;
 };
 
 struct AlignmentConfig {

@@ -146,6 +146,7 @@ UpdateResult Navigator::update(const GnssPosition& m) {
   constexpr auto kind = MeasurementKind::GnssPosition;
   if (!plausible(m.antenna) || !positive_finite(m.sigma_ned_m)) return finish(kind, status_only(UpdateStatus::RejectedInvalid));
   if (m.fix_quality == 0) return finish(kind, status_only(UpdateStatus::RejectedUnavailable));
+  calibration_->on_gnss_quality(m.satellites, m.hdop);
   if (solution_.phase == AlignPhase::Coarse) {
     aligner_->add_gnss_position(m);
     return finish(kind, status_only(UpdateStatus::RejectedNotReady));

@@ -136,3 +136,20 @@ TEST(CalibrationManager, LostGnssPausesEstimationAndFreshFixIsDistrusted) {
   EXPECT_FALSE(cm.status().paused);
   EXPECT_EQ(cm.status().manoeuvre.gaps, 1);
 }
+
+TEST(CalibrationManager, PoorGnssQualityPausesWithItsReason) {
+  Rig rig;
+  CalibrationManager& cm = rig.nav.calibration();
+  cm.start_calibration(rig.nav.solution().t);
+  rig.run(30.0);
+  ASSERT_FALSE(cm.status().paused);
+  GnssPosition g = rig.gen.gnss();
+  g.satellites = 3;
+  g.hdop = 6.0;
+  rig.nav.update(g);
+  rig.run(0.05, false, false);
+  EXPECT_TRUE(cm.status().paused);
+  EXPECT_EQ(cm.status().reason, CalibrationReason::GnssPoorQuality);
+  rig.run(2.0);  // good fixes again (quality unknown = not blocking)
+  EXPECT_FALSE(cm.status().paused);
+}

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <unistd.h>
 
 namespace {
 
@@ -23,7 +24,7 @@ std::size_t lines(const std::string& path) {
 }
 
 TEST(Export, CsvFilesAndHeaders) {
-  const std::string dir = (std::filesystem::temp_directory_path() / "navsim_export_test").string();
+  const std::string dir = (std::filesystem::temp_directory_path() / ("navsim_export_test_" + std::to_string(getpid()))).string();
   std::filesystem::remove_all(dir);
   const std::string cmd = std::string(NAVSIM_EXE) + " export --trajectory traj02 --seed 3 --duration-s 60 --gnss-velocity on --out " + dir;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
@@ -42,7 +43,7 @@ TEST(Export, CsvFilesAndHeaders) {
 }
 
 TEST(Export, UnknownScenarioKeyFailsWithMessage) {
-  const std::string dir = (std::filesystem::temp_directory_path() / "navsim_export_bad").string();
+  const std::string dir = (std::filesystem::temp_directory_path() / ("navsim_export_bad_" + std::to_string(getpid()))).string();
   std::filesystem::create_directories(dir);
   { std::ofstream(dir + "/bad.toml") << "[dvl]\nrat_hz = 3\n"; }
   const std::string cmd = std::string(NAVSIM_EXE) + " export --scenario " + dir + "/bad.toml --out " + dir + " 2> " + dir + "/err.txt";

@@ -150,6 +150,10 @@ AcceptResult CalibrationManager::accept(std::array<bool, 4> which, bool force) {
   r.ok = true;
   r.reason = "accepted";
   r.new_calibration = next;
+  r.accepted = which;
+  r.data_start = status_.started;
+  r.data_end = last_step_;
+  r.manoeuvre = status_.manoeuvre;
   const std::uint32_t gen = status_.generation + 1;
   status_ = CalibrationStatus{};
   status_.generation = gen;

@@ -90,6 +90,9 @@ struct AcceptResult {
   const char* reason = "";
   DvlCalibration old_calibration;
   DvlCalibration new_calibration;
+  std::array<bool, 4> accepted{};  ///< which of alpha, beta, gamma, k were taken
+  Time data_start, data_end;       ///< the calibration's data window (for persistence)
+  ManoeuvreProgress manoeuvre;     ///< what was driven to get it
 };
 
 class CalibrationManager {

@@ -8,6 +8,7 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${NAVD_BUILD_DIR:-$root/build}"
 out="${NAVD_OUT_DIR:-$root/out/traj03}"
 mkdir -p "$out"
-"$build/sim/navsim" run --trajectory traj03 --seed 7 --plot "$out" "$@"
+# True mounting as the paper measured at sea (table 8): (0.69, -2.19, 1.36) deg and 5.4 %.
+"$build/sim/navsim" run --trajectory traj03 --seed 7 --misalignment-deg 0.69,-2.19,1.36 --scale-factor 0.054 --plot "$out" "$@"
 echo
 echo "plots and history written to $out"

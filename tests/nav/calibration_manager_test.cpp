@@ -111,6 +111,9 @@ TEST(CalibrationManager, AcceptFoldsEstimateRejectRestores) {
   EXPECT_EQ(cm.stored().misalignment_rad.z(), est.misalignment_rad.z());
   EXPECT_EQ(cm.stored().scale_factor, est.scale_factor);
   EXPECT_EQ(r.old_calibration.misalignment_rad, stored_cal().misalignment_rad);
+  EXPECT_NEAR(seconds_between(r.data_start, r.data_end), 1000.0, 0.05);
+  EXPECT_GT(r.manoeuvre.distance_m, 1400.0);
+  EXPECT_FALSE(r.accepted[0]);
   EXPECT_EQ(cm.mode(), CalibrationMode::Navigate);
   // The accepted heading misalignment is the truth within 3 sigma.
   EXPECT_LT(std::fabs(cm.stored().misalignment_rad.z() - rig.sc.dvl_misalignment_rad.z()),

@@ -63,6 +63,8 @@ nav::GnssPosition GnssModel::position(const TruthState& s, nav::Time t) {
   // The receiver reports its white-noise sigma; the correlated part is the filter's own state.
   m.sigma_ned_m = Vec3(o_.sigma_horizontal_m, o_.sigma_horizontal_m, o_.sigma_vertical_m);
   m.fix_quality = 1;
+  m.satellites = o_.satellites;
+  m.hdop = o_.hdop;
   return m;
 }
 

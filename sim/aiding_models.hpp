@@ -43,6 +43,8 @@ struct GnssOptions {
   bool noise = true;
   Vec3 lever_b_m = Vec3(0.0, 0.0, -2.5);  ///< antenna on the mast above the IMU
   Intervals outages;
+  int satellites = 10;                    ///< reported with each fix (the core gates calibration on them)
+  double hdop = 0.9;
   bool velocity = false;                  ///< Doppler velocity output (default off: the paper aids with position only)
   double velocity_sigma_mps = 0.05;       ///< per axis, white
 };

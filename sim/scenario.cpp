@@ -195,6 +195,8 @@ void read_gnss(Section s, GnssOptions& o) {
   s.boolean("noise", o.noise);
   s.vec3("lever_arm_m", o.lever_b_m);
   s.intervals("outages", o.outages);
+  s.integer("satellites", o.satellites);
+  s.nonneg("hdop", o.hdop);
   s.boolean("velocity", o.velocity);
   s.nonneg("velocity_sigma_mps", o.velocity_sigma_mps);
   s.finish();

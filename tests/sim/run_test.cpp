@@ -25,12 +25,10 @@ sim::Scenario traj03(double a, double b, double g, double k) {
   return sc;
 }
 
-// Calm water (no waves) so the result does not depend on the core's handling of the lever-arm
-// rate at the DVL's time of validity (see the WavesLeverArm test below). Bounds: 4 sigma per
-// parameter (a 1-in-16000 event per parameter for a consistent Gaussian estimate).
+// The default scenario (waves, lever arms, paper noise). Bounds: 4 sigma per parameter (a
+// 1-in-16000 event per parameter for a consistent Gaussian estimate).
 TEST(Run, SeededCalibrationConvergesInsideSigma) {
   sim::Scenario sc = traj03(2.5, -1.5, 3.0, 0.05);
-  sc.waves.enabled = false;
   const sim::RunResult r = sim::run_simulation(sc);
   std::printf("estimate (%.3f %.3f %.3f) deg sigma (%.3f %.3f %.3f) k %.5f +- %.5f, converged %s at %.0f s, wall %.2f s\n",
               r.misalignment_est_rad.x() / kDeg, r.misalignment_est_rad.y() / kDeg, r.misalignment_est_rad.z() / kDeg,
@@ -61,20 +59,20 @@ TEST(Run, PerfectSensorsNoLeverArmEstimateExactly) {
   EXPECT_LT(r.final_horizontal_error_m, 0.05);
 }
 
-// With waves and the DVL 1.8 m from the IMU, w_nb x l changes by ~0.1 m/s within a wave period;
-// the core evaluates w_nb from the mean rate of the last IMU interval, half an interval before
-// the DVL's time of validity. Measured with perfect sensors: the bias scales with the IMU
-// interval (traj03, (2.5, 2.5, 2.5) deg, 7 %: |error| 0.241 deg at 50 Hz, 0.121 at 100 Hz,
-// 0.012 at 1000 Hz). This test pins the effect so a fix in nav/ shows up (then tighten it).
-TEST(Run, WavesLeverArmRateLagBias) {
+// Perfect sensors with waves and the lever arms: w_nb x l at the DVL changes by ~0.1 m/s within
+// a wave period, so the core must use the angular rate at the DVL's time of validity (not the
+// mean of the last IMU interval, half an interval earlier: that cost 0.12 deg of alpha and
+// +0.0011 of scale factor at 100 Hz before nav commit 9fb6059; the bias scaled with the IMU
+// interval: 0.241 deg at 50 Hz, 0.012 at 1000 Hz). Bound: 10x the residual after the fix.
+TEST(Run, PerfectSensorsWithWavesAndLeverArms) {
   sim::Scenario sc = traj03(2.5, 2.5, 2.5, 0.07);
   sc.imu.noise = sc.dvl.noise = sc.gnss.noise = sc.depth.noise = false;
   sc.initial.apply = false;
   const sim::RunResult r = sim::run_simulation(sc);
   std::printf("perfect sensors, waves, lever arm: |misalignment error| %.4f deg, scale factor error %.6f\n",
               r.misalignment_error_norm_deg, r.scale_factor_error);
-  EXPECT_LT(r.misalignment_error_norm_deg, 0.2);
-  EXPECT_LT(std::abs(r.scale_factor_error), 0.002);
+  EXPECT_LT(r.misalignment_error_norm_deg, 0.005);
+  EXPECT_LT(std::abs(r.scale_factor_error), 2e-4);
 }
 
 TEST(Run, KnownAndNoneModes) {

@@ -175,11 +175,11 @@ const Nominal* EskfCore::nominal_at(Time t, UpdateStatus& status) {
 }
 
 template <int M>
-UpdateResult EskfCore::update(const Linearized<M>& m, Time t_valid) {
+UpdateResult EskfCore::update(const Linearized<M>& m, Time t_valid, double gate) {
   (void)t_valid;
   UpdateResult r;
   r.dof = M;
-  r.gate = gates_[M];
+  r.gate = gate;
   if (!m.y.allFinite() || !m.H.allFinite() || !m.R.allFinite()) {
     r.status = UpdateStatus::RejectedInvalid;
     return r;
@@ -223,9 +223,14 @@ UpdateResult EskfCore::update(const Linearized<M>& m, Time t_valid) {
   return r;
 }
 
-template UpdateResult EskfCore::update<1>(const Linearized<1>&, Time);
-template UpdateResult EskfCore::update<2>(const Linearized<2>&, Time);
-template UpdateResult EskfCore::update<3>(const Linearized<3>&, Time);
+template UpdateResult EskfCore::update<1>(const Linearized<1>&, Time, double);
+template UpdateResult EskfCore::update<2>(const Linearized<2>&, Time, double);
+template UpdateResult EskfCore::update<3>(const Linearized<3>&, Time, double);
+
+void EskfCore::inflate_position_covariance(const Vec3& var_ned_m2) {
+  flush_covariance();
+  P_.diagonal().segment<3>(kPos) += var_ned_m2.cwiseMax(0.0);
+}
 
 void EskfCore::inject(const StateVec& dx) {
   const Earth& earth = Earth::wgs84();

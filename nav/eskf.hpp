@@ -41,8 +41,13 @@ class EskfCore {
   const Nominal& nominal() const { return current_; }
 
   /// Generic, numerically careful update: chi-square gate, Joseph form, feedback and reset.
+  /// `gate`: chi-square threshold for this measurement (infinity disables gating).
   template <int M>
-  UpdateResult update(const Linearized<M>& m, Time t_valid);
+  UpdateResult update(const Linearized<M>& m, Time t_valid, double gate);
+  template <int M>
+  UpdateResult update(const Linearized<M>& m, Time t_valid) { return update(m, t_valid, gate(M)); }
+  /// Adds var_ned to the position error variances (covariance reset before re-acquiring GNSS).
+  void inflate_position_covariance(const Vec3& var_ned_m2);
 
   // Calibration-state control (used by the CalibrationManager).
   void set_calibration(const DvlCalibration& cal);  ///< value and diagonal P; cross terms zeroed

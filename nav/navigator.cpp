@@ -1,6 +1,9 @@
 #include "nav/navigator.hpp"
 
+#include <limits>
+
 #include "nav/alignment.hpp"
+#include "nav/chi_square.hpp"
 #include "nav/eskf.hpp"
 
 namespace nav {
@@ -57,7 +60,19 @@ Navigator::Navigator(const NavigatorConfig& config, const DvlCalibration& stored
     : config_(config),
       eskf_(std::make_unique<EskfCore>(config)),
       aligner_(std::make_unique<Aligner>(config)),
-      calibration_(std::make_unique<CalibrationManager>(config.calibration, *eskf_, stored)) {}
+      calibration_(std::make_unique<CalibrationManager>(config.calibration, *eskf_, stored)) {
+  for (std::size_t k = 0; k < kMeasurementKinds; ++k) {
+    const double p = config.gate_probability_by_kind[k] < 0 ? config.gate_probability : config.gate_probability_by_kind[k];
+    for (int dof = 1; dof <= 3; ++dof)
+      gates_[k][static_cast<std::size_t>(dof)] =
+          p >= 1.0 ? std::numeric_limits<double>::infinity() : chi_square_quantile(dof, p);
+  }
+}
+
+template <int M>
+UpdateResult Navigator::apply(MeasurementKind k, const Linearized<M>& m, Time t_valid) {
+  return finish(k, eskf_->update(m, t_valid, gates_[static_cast<std::size_t>(k)][M]));
+}
 
 Navigator::~Navigator() = default;
 
@@ -101,12 +116,9 @@ StepStatus Navigator::propagate(const ImuSample& s) {
         // Moored: the vessel stays near its mooring and its mean velocity is zero; the sigmas
         // cover the wave motion (AlignmentConfig).
         const Nominal& x = eskf_->nominal();
-        finish(MeasurementKind::ZeroVelocity,
-               eskf_->update(zero_velocity_model(x, config_.alignment.zero_velocity_sigma_mps), s.t));
-        finish(MeasurementKind::ZeroVelocity,
-               eskf_->update(position_hold_model(eskf_->nominal(), aligner_->mooring(),
-                                                 config_.alignment.moored_position_sigma_m),
-                             s.t));
+        apply(MeasurementKind::ZeroVelocity, zero_velocity_model(x, config_.alignment.zero_velocity_sigma_mps), s.t);
+        apply(MeasurementKind::ZeroVelocity,
+              position_hold_model(eskf_->nominal(), aligner_->mooring(), config_.alignment.moored_position_sigma_m), s.t);
       }
       if (aligner_->fine_done(*eskf_)) solution_.phase = AlignPhase::Navigating;
     }
@@ -155,7 +167,22 @@ UpdateResult Navigator::update(const GnssPosition& m) {
   UpdateStatus st;
   const Nominal* x = eskf_->nominal_at(m.t_valid, st);
   if (!x) return finish(kind, status_only(st));
-  return finish(kind, eskf_->update(gnss_position_model(*x, m, config_.gnss), m.t_valid));
+  const Linearized<3> lin = gnss_position_model(*x, m, config_.gnss);
+  UpdateResult r = apply(kind, lin, m.t_valid);
+  if (r.status == UpdateStatus::RejectedGate) {
+    if (!gnss_rejecting_) {
+      gnss_rejecting_ = true;
+      gnss_rejected_since_ = m.t_valid;
+    } else if (seconds_between(gnss_rejected_since_, m.t_valid) >= config_.gnss_reset_after_s) {
+      // Persistent rejection: the INS has drifted beyond its covariance. Cover the innovation
+      // and take the fix (one mechanism for every cause: a long outage, a bad alignment, ...).
+      eskf_->inflate_position_covariance(lin.y.cwiseAbs2());
+      ++solution_.counters.gnss_resets;
+      r = apply(kind, gnss_position_model(*x, m, config_.gnss), m.t_valid);
+    }
+  }
+  if (r.ok()) gnss_rejecting_ = false;
+  return r;
 }
 
 UpdateResult Navigator::update(const GnssVelocity& m) {
@@ -170,8 +197,8 @@ UpdateResult Navigator::update(const GnssVelocity& m) {
   UpdateStatus st;
   const Nominal* x = eskf_->nominal_at(m.t_valid, st);
   if (!x) return finish(kind, status_only(st));
-  if (m.has_vertical) return finish(kind, eskf_->update(gnss_velocity_model(*x, m, config_.gnss), m.t_valid));
-  return finish(kind, eskf_->update(gnss_velocity_horizontal_model(*x, m, config_.gnss), m.t_valid));
+  if (m.has_vertical) return apply(kind, gnss_velocity_model(*x, m, config_.gnss), m.t_valid);
+  return apply(kind, gnss_velocity_horizontal_model(*x, m, config_.gnss), m.t_valid);
 }
 
 UpdateResult Navigator::update(const GnssHeading& m) {
@@ -182,7 +209,7 @@ UpdateResult Navigator::update(const GnssHeading& m) {
   UpdateStatus st;
   const Nominal* x = eskf_->nominal_at(m.t_valid, st);
   if (!x) return finish(kind, status_only(st));
-  return finish(kind, eskf_->update(gnss_heading_model(*x, m, config_.gnss), m.t_valid));
+  return apply(kind, gnss_heading_model(*x, m, config_.gnss), m.t_valid);
 }
 
 UpdateResult Navigator::update(const DvlVelocity& m) {
@@ -194,7 +221,7 @@ UpdateResult Navigator::update(const DvlVelocity& m) {
   UpdateStatus st;
   const Nominal* x = eskf_->nominal_at(m.t_valid, st);
   if (!x) return finish(kind, status_only(st));
-  return finish(kind, eskf_->update(dvl_model(*x, m, config_.dvl), m.t_valid));
+  return apply(kind, dvl_model(*x, m, config_.dvl), m.t_valid);
 }
 
 UpdateResult Navigator::update(const Depth& m) {
@@ -205,7 +232,7 @@ UpdateResult Navigator::update(const Depth& m) {
   UpdateStatus st;
   const Nominal* x = eskf_->nominal_at(m.t_valid, st);
   if (!x) return finish(kind, status_only(st));
-  return finish(kind, eskf_->update(depth_model(*x, m, config_.depth), m.t_valid));
+  return apply(kind, depth_model(*x, m, config_.depth), m.t_valid);
 }
 
 void Navigator::publish() {

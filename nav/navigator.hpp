@@ -11,6 +11,7 @@
 #include <memory>
 
 #include "nav/calibration_manager.hpp"
+#include "nav/measurement_models.hpp"
 #include "nav/config.hpp"
 #include "nav/measurements.hpp"
 #include "nav/solution.hpp"
@@ -65,12 +66,17 @@ class Navigator {
   void publish();
   bool filter_running() const { return solution_.phase == AlignPhase::Fine || solution_.phase == AlignPhase::Navigating; }
   UpdateResult finish(MeasurementKind k, const UpdateResult& r);
+  template <int M>
+  UpdateResult apply(MeasurementKind k, const Linearized<M>& m, Time t_valid);
 
   NavigatorConfig config_;
   std::unique_ptr<EskfCore> eskf_;
   std::unique_ptr<Aligner> aligner_;
   std::unique_ptr<CalibrationManager> calibration_;
   Solution solution_;
+  std::array<std::array<double, 4>, kMeasurementKinds> gates_{};  ///< [kind][dof]
+  Time gnss_rejected_since_;
+  bool gnss_rejecting_ = false;
 };
 
 }  // namespace nav

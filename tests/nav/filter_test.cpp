@@ -264,3 +264,45 @@ TEST(FilterTiming, TooLateAndFutureMeasurementsAreRejected) {
   g.fix_quality = 0;
   EXPECT_EQ(f.nav.update(g).status, UpdateStatus::RejectedUnavailable);
 }
+
+TEST(FilterGating, PersistentGnssRejectionResetsThePositionCovariance) {
+  // After a long outage an INS can drift beyond its own covariance; GNSS must not then be gated
+  // out forever. Here the INS position is knocked 300 m off (an unmodelled jump): the gate rejects
+  // the fixes for gnss_reset_after_s, then the covariance is reset and the fixes are taken again.
+  Fixture f;
+  const Vec3 jump(200.0, -220.0, 0.0);
+  int rejected = 0, accepted_after = 0;
+  for (int k = 1; k <= 3000; ++k) {
+    f.nav.propagate(f.gen.step());
+    if (k % 100 == 0) {
+      GnssPosition g = f.gen.gnss();
+      g.antenna = Earth::wgs84().displace(g.antenna, jump);
+      const UpdateResult r = f.nav.update(g);
+      if (r.status == UpdateStatus::RejectedGate) ++rejected;
+      if (r.ok() && rejected > 0) ++accepted_after;
+    }
+  }
+  EXPECT_EQ(f.nav.solution().counters.gnss_resets, 1u);
+  EXPECT_NEAR(rejected, f.cfg.gnss_reset_after_s + 1, 1.0);  // one fix per second until the reset
+  EXPECT_GT(accepted_after, 15);
+  // The solution follows the (shifted) fixes within a few sigma of the GNSS noise.
+  const Vec3 err = Earth::wgs84().ned_from_geodetic(Earth::wgs84().displace(f.gen.truth().position, jump),
+                                                    f.nav.solution().position);
+  EXPECT_LT(err.head<2>().norm(), 5.0);
+}
+
+TEST(FilterGating, PerKindGateCanBeDisabled) {
+  SimpleScenario sc;
+  NavigatorConfig cfg = simple_config(sc);
+  cfg.gate_probability_by_kind[static_cast<std::size_t>(MeasurementKind::Dvl)] = 1.0;
+  SimpleGenerator gen(sc, cfg.imu, 9);
+  Navigator nav(cfg);
+  nav.initialize(perturbed_start(gen.truth(), gen));
+  for (int k = 0; k < 100; ++k) nav.propagate(gen.step());
+  DvlVelocity d = gen.dvl(cfg.dvl);
+  d.v_d_mps.x() += 1.0;  // a 1 m/s outlier: ungated, it is applied
+  EXPECT_TRUE(nav.update(d).ok());
+  GnssPosition g = gen.gnss();
+  g.antenna = Earth::wgs84().displace(g.antenna, Vec3(500, 0, 0));  // GNSS keeps its gate
+  EXPECT_EQ(nav.update(g).status, UpdateStatus::RejectedGate);
+}

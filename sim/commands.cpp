@@ -116,6 +116,15 @@ void print_human(const RunResult& r) {
     std::printf("  converged after %.0f s (%s)\n", *r.convergence_time_s, r.calibration_state.c_str());
   else
     std::printf("  not converged (%s)\n", r.calibration_state.c_str());
+  std::printf("  updates accepted/gated:");
+  for (std::size_t k = 0; k < nav::kMeasurementKinds; ++k) {
+    const auto kind = static_cast<nav::MeasurementKind>(k);
+    const auto ok = r.counters.count(kind, nav::UpdateStatus::Accepted);
+    const auto gated = r.counters.count(kind, nav::UpdateStatus::RejectedGate);
+    if (ok + gated > 0)
+      std::printf(" %s %llu/%llu", nav::to_string(kind), static_cast<unsigned long long>(ok), static_cast<unsigned long long>(gated));
+  }
+  std::printf("\n");
   std::printf("  horizontal error final %.2f m (%.3f %% of distance), max %.2f m; wall %.2f s (sim %.2f s)\n",
               r.final_horizontal_error_m, r.distance_m > 0 ? 100 * r.final_horizontal_error_m / r.distance_m : 0.0,
               r.max_horizontal_error_m, r.wall_s, r.sim_wall_s);

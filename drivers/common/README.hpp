@@ -18,6 +18,11 @@
 //                         bad_length then skip to the next line end). Works on
 //                         arbitrary chunk boundaries, never allocates, never
 //                         reads past the span it is given.
+//   line_parser.hpp       feed_chunk(): every parser's feed() loop (step over a
+//                         chunk, callback per good message); LineParser<Cap,
+//                         Message, Decode>: a whole one-line-per-message parser
+//                         (LineAccumulator + decode + counting), used by the
+//                         Water Linked JSON/serial and PD6 parsers.
 //   frame_buffer.hpp      FrameBuffer<Capacity>: fixed-capacity byte buffer for
 //                         binary framers (append what fits, look at the bytes,
 //                         discard a prefix). No allocation.

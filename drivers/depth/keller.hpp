@@ -26,6 +26,7 @@
 #include <variant>
 
 #include "drivers/common/frame_buffer.hpp"
+#include "drivers/common/line_parser.hpp"
 #include "drivers/common/reject_counters.hpp"
 #include "drivers/common/rx_chunk.hpp"
 #include "drivers/depth/pressure_depth.hpp"
@@ -67,12 +68,7 @@ class KellerParser {
 
   template <class F>
   void feed(const RxChunk& chunk, F&& on_message) {
-    auto in = chunk.bytes;
-    while (!in.empty()) {
-      const FrameResult r = step(in, chunk.t_rx_ns);
-      in = in.subspan(r.consumed);
-      if (r.status == FrameStatus::good) on_message(message_);
-    }
+    feed_chunk(*this, chunk, [&] { on_message(message_); });
   }
   void finish() noexcept;
   const KellerMessage& message() const noexcept { return message_; }

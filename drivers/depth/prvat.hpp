@@ -40,12 +40,7 @@ class DepthParser {
 
   template <class F>
   void feed(const RxChunk& chunk, F&& on_message) {
-    auto in = chunk.bytes;
-    while (!in.empty()) {
-      const FrameResult r = step(in, chunk.t_rx_ns);
-      in = in.subspan(r.consumed);
-      if (r.status == FrameStatus::good) on_message(message_, nmea_.sentence());
-    }
+    feed_chunk(*this, chunk, [&] { on_message(message_, nmea_.sentence()); });
   }
   void finish() noexcept;
 

@@ -175,24 +175,4 @@ RejectReason decode_pd6(std::string_view line, MonoTimeNs t_rx_ns, Pd6Message& o
   }
 }
 
-Pd6Parser::Pd6Parser() noexcept : lines_(LineOptions{":", true, false}) {}
-
-FrameResult Pd6Parser::step(std::span<const std::uint8_t> in, MonoTimeNs t_rx_ns) noexcept {
-  const FrameResult r = lines_.step(in);
-  if (r.status == FrameStatus::bad) { counters_.add(r.reason); return r; }
-  if (r.status != FrameStatus::good) return r;
-  const RejectReason why = decode_pd6(lines_.line(), t_rx_ns, message_);
-  if (why != RejectReason::none) {
-    counters_.add(why);
-    return FrameResult::bad(why, r.consumed);
-  }
-  counters_.add_good();
-  return r;
-}
-
-void Pd6Parser::finish() noexcept {
-  const RejectReason r = lines_.end_of_stream();
-  if (r != RejectReason::none) counters_.add(r);
-}
-
 }  // namespace drivers::dvl

@@ -28,7 +28,7 @@
 #include <span>
 #include <variant>
 
-#include "drivers/common/line_accumulator.hpp"
+#include "drivers/common/line_parser.hpp"
 #include "drivers/common/reject_counters.hpp"
 #include "drivers/common/rx_chunk.hpp"
 
@@ -85,28 +85,11 @@ std::optional<std::array<double, 3>> earth_to_ned(const Pd6Velocity& v) noexcept
 
 RejectReason decode_pd6(std::string_view line, MonoTimeNs t_rx_ns, Pd6Message& out) noexcept;
 
-class Pd6Parser {
+/// Sentences start with ':' (a ':' inside a line restarts it). See
+/// drivers/common/line_parser.hpp for step() / feed() / finish().
+class Pd6Parser : public LineParser<128, Pd6Message, decode_pd6> {
  public:
-  Pd6Parser() noexcept;
-  FrameResult step(std::span<const std::uint8_t> in, MonoTimeNs t_rx_ns) noexcept;
-
-  template <class F>
-  void feed(const RxChunk& chunk, F&& on_message) {
-    auto in = chunk.bytes;
-    while (!in.empty()) {
-      const FrameResult r = step(in, chunk.t_rx_ns);
-      in = in.subspan(r.consumed);
-      if (r.status == FrameStatus::good) on_message(message_, lines_.line());
-    }
-  }
-  void finish() noexcept;
-  const Pd6Message& message() const noexcept { return message_; }
-  const RejectCounters& counters() const noexcept { return counters_; }
-
- private:
-  LineAccumulator<128> lines_;
-  Pd6Message message_;
-  RejectCounters counters_;
+  Pd6Parser() noexcept : LineParser(LineOptions{":", true, false}) {}
 };
 
 }  // namespace drivers::dvl

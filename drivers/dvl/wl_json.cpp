@@ -246,26 +246,6 @@ RejectReason decode_wl_json(std::string_view line, MonoTimeNs t_rx_ns, WlMessage
   return RejectReason::unknown_sentence;
 }
 
-WlJsonParser::WlJsonParser() noexcept : lines_(LineOptions{"{", false, false}) {}
-
-FrameResult WlJsonParser::step(std::span<const std::uint8_t> in, MonoTimeNs t_rx_ns) noexcept {
-  const FrameResult r = lines_.step(in);
-  if (r.status == FrameStatus::bad) { counters_.add(r.reason); return r; }
-  if (r.status != FrameStatus::good) return r;
-  const RejectReason why = decode_wl_json(lines_.line(), t_rx_ns, message_);
-  if (why != RejectReason::none) {
-    counters_.add(why);
-    return FrameResult::bad(why, r.consumed);
-  }
-  counters_.add_good();
-  return r;
-}
-
-void WlJsonParser::finish() noexcept {
-  const RejectReason r = lines_.end_of_stream();
-  if (r != RejectReason::none) counters_.add(r);
-}
-
 // ---- encoders -------------------------------------------------------------
 
 namespace {

@@ -19,7 +19,7 @@
 #include <span>
 #include <string>
 
-#include "drivers/common/line_accumulator.hpp"
+#include "drivers/common/line_parser.hpp"
 #include "drivers/common/reject_counters.hpp"
 #include "drivers/dvl/wl_messages.hpp"
 
@@ -27,36 +27,17 @@ namespace drivers::dvl {
 
 inline constexpr std::size_t kWlMaxLine = 4096;
 
-class WlJsonParser {
- public:
-  WlJsonParser() noexcept;
-
-  /// One framing step; on good, message() holds the decoded report.
-  FrameResult step(std::span<const std::uint8_t> in, MonoTimeNs t_rx_ns) noexcept;
-
-  template <class F>
-  void feed(const RxChunk& chunk, F&& on_message) {
-    auto in = chunk.bytes;
-    while (!in.empty()) {
-      const FrameResult r = step(in, chunk.t_rx_ns);
-      in = in.subspan(r.consumed);
-      if (r.status == FrameStatus::good) on_message(message_, lines_.line());
-    }
-  }
-  void finish() noexcept;
-
-  const WlMessage& message() const noexcept { return message_; }
-  const RejectCounters& counters() const noexcept { return counters_; }
-
- private:
-  LineAccumulator<kWlMaxLine> lines_;
-  WlMessage message_;
-  RejectCounters counters_;
-};
-
 /// Decodes one JSON line. Returns none, malformed, implausible_value or
 /// unknown_sentence (a well-formed object of another "type").
 RejectReason decode_wl_json(std::string_view line, MonoTimeNs t_rx_ns, WlMessage& out) noexcept;
+
+/// One JSON object per line, starting with '{'. step() / feed(chunk,
+/// on_message(const WlMessage&, line)) / finish() / message() / counters():
+/// see drivers/common/line_parser.hpp.
+class WlJsonParser : public LineParser<kWlMaxLine, WlMessage, decode_wl_json> {
+ public:
+  WlJsonParser() noexcept : LineParser(LineOptions{"{", false, false}) {}
+};
 
 // ---- command encoders (each returns one line, '\n'-terminated) -----------
 

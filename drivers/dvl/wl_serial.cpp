@@ -149,26 +149,6 @@ RejectReason decode_wl_serial(std::string_view line, MonoTimeNs t_rx_ns, WlMessa
   }
 }
 
-WlSerialParser::WlSerialParser() noexcept : lines_(LineOptions{"w", false, true}) {}
-
-FrameResult WlSerialParser::step(std::span<const std::uint8_t> in, MonoTimeNs t_rx_ns) noexcept {
-  const FrameResult r = lines_.step(in);
-  if (r.status == FrameStatus::bad) { counters_.add(r.reason); return r; }
-  if (r.status != FrameStatus::good) return r;
-  const RejectReason why = decode_wl_serial(lines_.line(), t_rx_ns, message_);
-  if (why != RejectReason::none) {
-    counters_.add(why);
-    return FrameResult::bad(why, r.consumed);
-  }
-  counters_.add_good();
-  return r;
-}
-
-void WlSerialParser::finish() noexcept {
-  const RejectReason r = lines_.end_of_stream();
-  if (r != RejectReason::none) counters_.add(r);
-}
-
 std::string wl_serial_frame(std::string_view body) {
   return fmt::format("{}*{:02x}\r\n", body, Crc8_07::compute(body));
 }

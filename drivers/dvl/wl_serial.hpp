@@ -15,7 +15,7 @@
 #include <span>
 #include <string>
 
-#include "drivers/common/line_accumulator.hpp"
+#include "drivers/common/line_parser.hpp"
 #include "drivers/common/reject_counters.hpp"
 #include "drivers/dvl/wl_messages.hpp"
 #include "drivers/dvl/wl_json.hpp"
@@ -24,33 +24,15 @@ namespace drivers::dvl {
 
 inline constexpr std::size_t kWlSerialMaxLine = 512;
 
-class WlSerialParser {
- public:
-  WlSerialParser() noexcept;
-  FrameResult step(std::span<const std::uint8_t> in, MonoTimeNs t_rx_ns) noexcept;
-
-  template <class F>
-  void feed(const RxChunk& chunk, F&& on_message) {
-    auto in = chunk.bytes;
-    while (!in.empty()) {
-      const FrameResult r = step(in, chunk.t_rx_ns);
-      in = in.subspan(r.consumed);
-      if (r.status == FrameStatus::good) on_message(message_, lines_.line());
-    }
-  }
-  void finish() noexcept;
-
-  const WlMessage& message() const noexcept { return message_; }
-  const RejectCounters& counters() const noexcept { return counters_; }
-
- private:
-  LineAccumulator<kWlSerialMaxLine> lines_;
-  WlMessage message_;
-  RejectCounters counters_;
-};
-
 /// Decodes one line (without line end).
 RejectReason decode_wl_serial(std::string_view line, MonoTimeNs t_rx_ns, WlMessage& out) noexcept;
+
+/// Packets start with 'w'; a lone CR also ends one. See
+/// drivers/common/line_parser.hpp for step() / feed() / finish().
+class WlSerialParser : public LineParser<kWlSerialMaxLine, WlMessage, decode_wl_serial> {
+ public:
+  WlSerialParser() noexcept : LineParser(LineOptions{"w", false, true}) {}
+};
 
 /// Appends "*xx\r\n" (CRC-8, lower case) to `body` (e.g. "wcx").
 std::string wl_serial_frame(std::string_view body);

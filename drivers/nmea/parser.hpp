@@ -18,6 +18,7 @@
 #include <span>
 
 #include "drivers/common/line_accumulator.hpp"
+#include "drivers/common/line_parser.hpp"
 #include "drivers/common/reject_counters.hpp"
 #include "drivers/common/rx_chunk.hpp"
 #include "drivers/nmea/decode.hpp"
@@ -42,12 +43,7 @@ class NmeaParser {
   /// const Sentence&) for every good message.
   template <class F>
   void feed(const RxChunk& chunk, F&& on_message) {
-    auto in = chunk.bytes;
-    while (!in.empty()) {
-      const FrameResult r = step(in, chunk.t_rx_ns);
-      in = in.subspan(r.consumed);
-      if (r.status == FrameStatus::good) on_message(message_, sentence_);
-    }
+    feed_chunk(*this, chunk, [&] { on_message(message_, sentence_); });
   }
 
   /// End of the byte stream: counts a truncated last sentence or trailing garbage.

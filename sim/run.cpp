@@ -24,6 +24,12 @@ nav::NavigatorConfig navigator_config(const Scenario& sc) {
   c.gnss.bias_tau_s = sc.gnss.markov_tau_s;
   c.depth.lever_b_m = sc.depth.lever_b_m;
   c.depth.surface_height_m = sc.depth.surface_height_m;
+  if (sc.calibration == CalibrationMode::None) {
+    // "Without calibration" as in the paper: the INS uses the DVL with a zero calibration.
+    // navd's chi-square gate would (rightly) reject such a DVL, ~10 sigma off its spec, and
+    // leave a free inertial drift instead; to compare like with like the gate is off for the DVL.
+    c.gate_probability_by_kind[static_cast<std::size_t>(nav::MeasurementKind::Dvl)] = 1.0;
+  }
   return c;
 }
 

@@ -2,6 +2,8 @@
 
 #include <boost/asio/error.hpp>
 
+#include "drivers/transport/transport_detail.hpp"
+
 namespace drivers {
 
 namespace asio = boost::asio;
@@ -55,9 +57,7 @@ void SerialTransport::read() {
     const MonoTimeNs t_rx = hooks_.clock();  // once per completion, before anything else
     if (ec == asio::error::operation_aborted || !running_) return;
     if (n > 0) {
-      ++stats_.chunks;
-      stats_.bytes += n;
-      if (hooks_.sink) hooks_.sink(RxChunk{std::span<const std::uint8_t>(buf_.data(), n), t_rx});
+      transport_detail::deliver(stats_, hooks_, buf_.data(), n, t_rx);
     }
     if (ec) return fail("read " + opt_.device, ec);
     read();
@@ -65,8 +65,7 @@ void SerialTransport::read() {
 }
 
 void SerialTransport::fail(const std::string& what, const error_code& ec) {
-  ++stats_.failures;
-  log_(opt_.name + ": " + what + ": " + ec.message());
+  transport_detail::log_failure(stats_, log_, opt_.name, what, ec);
   error_code ignored;
   port_.close(ignored);
   schedule_reopen();
@@ -74,10 +73,8 @@ void SerialTransport::fail(const std::string& what, const error_code& ec) {
 
 void SerialTransport::schedule_reopen() {
   if (!running_) return;
-  timer_.expires_after(backoff_.next());
-  timer_.async_wait([this, self = shared_from_this()](const error_code& ec) {
-    if (ec == asio::error::operation_aborted || !running_) return;
-    open();
+  transport_detail::after_backoff(timer_, backoff_, [this, self = shared_from_this()] {
+    if (running_) open();
   });
 }
 

@@ -4,6 +4,8 @@
 #include <boost/asio/error.hpp>
 #include <boost/asio/write.hpp>
 
+#include "drivers/transport/transport_detail.hpp"
+
 namespace drivers {
 
 namespace asio = boost::asio;
@@ -79,9 +81,7 @@ void TcpClientTransport::read() {
     const MonoTimeNs t_rx = hooks_.clock();  // once per completion
     if (ec == asio::error::operation_aborted || !running_ || gen != generation_) return;
     if (n > 0) {
-      ++stats_.chunks;
-      stats_.bytes += n;
-      if (hooks_.sink) hooks_.sink(RxChunk{std::span<const std::uint8_t>(buf_.data(), n), t_rx});
+      transport_detail::deliver(stats_, hooks_, buf_.data(), n, t_rx);
     }
     if (ec) return fail("read", ec);  // eof: the server closed
     read();
@@ -106,18 +106,15 @@ void TcpClientTransport::write_next() {
 }
 
 void TcpClientTransport::fail(const std::string& what, const error_code& ec) {
-  ++stats_.failures;
-  log_(opt_.name + ": " + what + ": " + ec.message());
+  transport_detail::log_failure(stats_, log_, opt_.name, what, ec);
   connected_ = false;
   ++generation_;  // the other pending handler (read or write) of this connection is stale now
   out_.clear();
   error_code ignored;
   socket_.close(ignored);
   if (!running_) return;
-  timer_.expires_after(backoff_.next());
-  timer_.async_wait([this, self = shared_from_this()](const error_code& tec) {
-    if (tec == asio::error::operation_aborted || !running_) return;
-    connect();
+  transport_detail::after_backoff(timer_, backoff_, [this, self = shared_from_this()] {
+    if (running_) connect();
   });
 }
 

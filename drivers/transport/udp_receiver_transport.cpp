@@ -2,6 +2,8 @@
 
 #include <boost/asio/error.hpp>
 
+#include "drivers/transport/transport_detail.hpp"
+
 namespace drivers {
 
 namespace asio = boost::asio;
@@ -57,33 +59,25 @@ void UdpReceiverTransport::receive() {
     const MonoTimeNs t_rx = hooks_.clock();  // once per completion
     if (ec == asio::error::operation_aborted || !running_) return;
     if (ec) {  // transient on UDP: log, wait (no busy loop on a persistent error), re-arm
-      ++stats_.failures;
-      log_(opt_.name + ": receive: " + ec.message());
-      timer_.expires_after(backoff_.next());
-      timer_.async_wait([this, self](const error_code& tec) {
-        if (tec == asio::error::operation_aborted || !running_) return;
-        receive();
+      transport_detail::log_failure(stats_, log_, opt_.name, "receive", ec);
+      transport_detail::after_backoff(timer_, backoff_, [this, self] {
+        if (running_) receive();
       });
       return;
     }
     backoff_.reset();
-    ++stats_.chunks;
-    stats_.bytes += n;
-    if (hooks_.sink) hooks_.sink(RxChunk{std::span<const std::uint8_t>(buf_.data(), n), t_rx});
+    transport_detail::deliver(stats_, hooks_, buf_.data(), n, t_rx);
     receive();
   });
 }
 
 void UdpReceiverTransport::retry(const std::string& what, const error_code& ec) {
-  ++stats_.failures;
-  log_(opt_.name + ": " + what + ": " + ec.message());
+  transport_detail::log_failure(stats_, log_, opt_.name, what, ec);
   error_code ignored;
   socket_.close(ignored);
   if (!running_) return;
-  timer_.expires_after(backoff_.next());
-  timer_.async_wait([this, self = shared_from_this()](const error_code& tec) {
-    if (tec == asio::error::operation_aborted || !running_) return;
-    open();
+  transport_detail::after_backoff(timer_, backoff_, [this, self = shared_from_this()] {
+    if (running_) open();
   });
 }
 

@@ -1,0 +1,44 @@
+// What the serial, TCP and UDP transports share (internal to
+// drivers/transport; included by their .cpp files only).
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <utility>
+
+#include <boost/asio/error.hpp>
+#include <boost/asio/steady_timer.hpp>
+
+#include "drivers/transport/backoff.hpp"
+#include "drivers/transport/rate_limited_log.hpp"
+#include "drivers/transport/transport.hpp"
+
+namespace drivers::transport_detail {
+
+/// Counts a completed read of n bytes and hands it, with its stamp, to the sink.
+inline void deliver(TransportStats& stats, const TransportHooks& hooks, const std::uint8_t* data,
+                    std::size_t n, MonoTimeNs t_rx) {
+  ++stats.chunks;
+  stats.bytes += n;
+  if (hooks.sink) hooks.sink(RxChunk{std::span<const std::uint8_t>(data, n), t_rx});
+}
+
+/// Counts a failure and logs "<name>: <what>: <error message>" (rate-limited).
+inline void log_failure(TransportStats& stats, RateLimitedLog& log, const std::string& name,
+                        const std::string& what, const boost::system::error_code& ec) {
+  ++stats.failures;
+  log(name + ": " + what + ": " + ec.message());
+}
+
+/// Waits the next back-off delay, then calls then() unless the wait was
+/// cancelled (stop()). then() checks running_ itself.
+template <class F>
+void after_backoff(boost::asio::steady_timer& timer, Backoff& backoff, F then) {
+  timer.expires_after(backoff.next());
+  timer.async_wait([then = std::move(then)](const boost::system::error_code& ec) mutable {
+    if (ec != boost::asio::error::operation_aborted) then();
+  });
+}
+
+}  // namespace drivers::transport_detail

@@ -27,21 +27,9 @@ struct Visitor {
   }
 };
 
-class DepthDecoder final : public Decoder {
- public:
-  void feed(std::span<const std::uint8_t> bytes, std::int64_t t_rx_ns, const Emit& emit) override {
-    parser_.feed({bytes, t_rx_ns}, [&](const depth::DepthMessage& m, const nmea::Sentence& s) {
-      emit(std::visit(Visitor{s}, m));
-    });
-  }
-  void finish(const Emit&) override { parser_.finish(); }
-  nlohmann::json stats() const override { return counters_json(parser_.counters()); }
+nlohmann::json to_json(const depth::DepthMessage& m, const nmea::Sentence& s) { return std::visit(Visitor{s}, m); }
 
- private:
-  depth::DepthParser parser_;
-};
-
-std::unique_ptr<Decoder> make(const DecodeOptions&) { return std::make_unique<DepthDecoder>(); }
+std::unique_ptr<Decoder> make(const DecodeOptions&) { return make_parser_decoder<depth::DepthParser>(&to_json); }
 
 }  // namespace
 }  // namespace drivers::tools

@@ -9,25 +9,11 @@
 namespace drivers::tools {
 namespace {
 
-template <class Parser>
-class DvlDecoder final : public Decoder {
- public:
-  void feed(std::span<const std::uint8_t> bytes, std::int64_t t_rx_ns, const Emit& emit) override {
-    parser_.feed({bytes, t_rx_ns}, [&](const auto& m, std::string_view line) {
-      if constexpr (std::is_same_v<Parser, dvl::Pd6Parser>) emit(pd6_to_json(m, line));
-      else emit(wl_to_json(m));
-    });
-  }
-  void finish(const Emit&) override { parser_.finish(); }
-  nlohmann::json stats() const override { return counters_json(parser_.counters()); }
+nlohmann::json wl_json(const dvl::WlMessage& m, std::string_view) { return wl_to_json(m); }
 
- private:
-  Parser parser_;
-};
-
-std::unique_ptr<Decoder> make_wl(const DecodeOptions&) { return std::make_unique<DvlDecoder<dvl::WlJsonParser>>(); }
-std::unique_ptr<Decoder> make_wl_serial(const DecodeOptions&) { return std::make_unique<DvlDecoder<dvl::WlSerialParser>>(); }
-std::unique_ptr<Decoder> make_pd6(const DecodeOptions&) { return std::make_unique<DvlDecoder<dvl::Pd6Parser>>(); }
+std::unique_ptr<Decoder> make_wl(const DecodeOptions&) { return make_parser_decoder<dvl::WlJsonParser>(&wl_json); }
+std::unique_ptr<Decoder> make_wl_serial(const DecodeOptions&) { return make_parser_decoder<dvl::WlSerialParser>(&wl_json); }
+std::unique_ptr<Decoder> make_pd6(const DecodeOptions&) { return make_parser_decoder<dvl::Pd6Parser>(&pd6_to_json); }
 
 }  // namespace
 }  // namespace drivers::tools

@@ -20,19 +20,9 @@ struct Visitor {
   }
 };
 
-class KellerDecoder final : public Decoder {
- public:
-  void feed(std::span<const std::uint8_t> bytes, std::int64_t t_rx_ns, const Emit& emit) override {
-    parser_.feed({bytes, t_rx_ns}, [&](const depth::KellerMessage& m) { emit(std::visit(Visitor{}, m)); });
-  }
-  void finish(const Emit&) override { parser_.finish(); }
-  nlohmann::json stats() const override { return counters_json(parser_.counters()); }
+nlohmann::json to_json(const depth::KellerMessage& m) { return std::visit(Visitor{}, m); }
 
- private:
-  depth::KellerParser parser_;
-};
-
-std::unique_ptr<Decoder> make(const DecodeOptions&) { return std::make_unique<KellerDecoder>(); }
+std::unique_ptr<Decoder> make(const DecodeOptions&) { return make_parser_decoder<depth::KellerParser>(&to_json); }
 
 }  // namespace
 }  // namespace drivers::tools

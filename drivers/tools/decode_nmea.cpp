@@ -6,21 +6,7 @@
 namespace drivers::tools {
 namespace {
 
-class NmeaDecoder final : public Decoder {
- public:
-  void feed(std::span<const std::uint8_t> bytes, std::int64_t t_rx_ns, const Emit& emit) override {
-    parser_.feed({bytes, t_rx_ns}, [&](const nmea::Message& m, const nmea::Sentence& s) {
-      emit(nmea_to_json(m, s));
-    });
-  }
-  void finish(const Emit&) override { parser_.finish(); }
-  nlohmann::json stats() const override { return counters_json(parser_.counters()); }
-
- private:
-  nmea::NmeaParser parser_;
-};
-
-std::unique_ptr<Decoder> make(const DecodeOptions&) { return std::make_unique<NmeaDecoder>(); }
+std::unique_ptr<Decoder> make(const DecodeOptions&) { return make_parser_decoder<nmea::NmeaParser>(&nmea_to_json); }
 
 }  // namespace
 }  // namespace drivers::tools

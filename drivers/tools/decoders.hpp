@@ -19,6 +19,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -59,6 +60,30 @@ std::vector<DecoderInfo> registered_decoders();
 
 /// Helper for stats(): {"good": n, "<reason>": n, ...} for every reason.
 nlohmann::json counters_json(const RejectCounters& c);
+
+/// The Decoder of a drivers parser with the usual feed(chunk, callback) /
+/// finish() / counters(): every good message is emitted as to_json(the
+/// callback's arguments: the message, and the line or sentence where the
+/// parser passes one); stats() is counters_json(counters()).
+template <class Parser, class ToJson>
+class ParserDecoder final : public Decoder {
+ public:
+  explicit ParserDecoder(ToJson to_json) : to_json_(std::move(to_json)) {}
+  void feed(std::span<const std::uint8_t> bytes, std::int64_t t_rx_ns, const Emit& emit) override {
+    parser_.feed({bytes, t_rx_ns}, [&](const auto&... args) { emit(to_json_(args...)); });
+  }
+  void finish(const Emit&) override { parser_.finish(); }
+  nlohmann::json stats() const override { return counters_json(parser_.counters()); }
+
+ private:
+  Parser parser_;
+  ToJson to_json_;
+};
+
+template <class Parser, class ToJson>
+std::unique_ptr<Decoder> make_parser_decoder(ToJson to_json) {
+  return std::make_unique<ParserDecoder<Parser, ToJson>>(std::move(to_json));
+}
 
 }  // namespace drivers::tools
 

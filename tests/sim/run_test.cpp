@@ -78,13 +78,21 @@ TEST(Run, PerfectSensorsWithWavesAndLeverArms) {
 TEST(Run, KnownAndNoneModes) {
   sim::Scenario sc = traj03(-1.6, 1.5, 2.3, 0.0);
   sc.gnss.enabled = false;
+  sim::RunOptions opt;
+  opt.history_interval_s = 1.0;
   sc.calibration = sim::CalibrationMode::Known;
-  const sim::RunResult known = sim::run_simulation(sc);
+  const sim::RunResult known = sim::run_simulation(sc, opt);
   sc.calibration = sim::CalibrationMode::None;
-  const sim::RunResult none = sim::run_simulation(sc);
-  std::printf("no GNSS, misalignment (-1.6, 1.5, 2.3) deg: max error known %.1f m, none %.1f m; final velocity error "
+  const sim::RunResult none = sim::run_simulation(sc, opt);
+  auto rms_velocity_error = [](const sim::RunResult& r) {
+    double v2 = 0;
+    for (const sim::RunSample& s : r.history) v2 += s.velocity_error_ned_mps.head<2>().squaredNorm();
+    return std::sqrt(v2 / static_cast<double>(std::max<std::size_t>(r.history.size(), 1)));
+  };
+  const double v_known = rms_velocity_error(known), v_none = rms_velocity_error(none);
+  std::printf("no GNSS, misalignment (-1.6, 1.5, 2.3) deg: max error known %.1f m, none %.1f m; rms velocity error "
               "known %.4f, none %.4f m/s\n",
-              known.max_horizontal_error_m, none.max_horizontal_error_m, known.final_speed_error_mps, none.final_speed_error_mps);
+              known.max_horizontal_error_m, none.max_horizontal_error_m, v_known, v_none);
   EXPECT_FALSE(known.converged);
   EXPECT_FALSE(known.convergence_time_s.has_value());
   // The figure-eight closes on itself, so a heading misalignment (2.3 deg) mostly rotates the
@@ -92,7 +100,10 @@ TEST(Run, KnownAndNoneModes) {
   // ~ 12 m, plus the uncalibrated pitch/roll terms) and shrinks again at the end. Known
   // calibration leaves the initial position and heading errors (3 m, 0.28 deg) only.
   EXPECT_GT(none.max_horizontal_error_m, 1.5 * known.max_horizontal_error_m);
-  EXPECT_GT(none.final_speed_error_mps, 10.0 * known.final_speed_error_mps);
+  // Velocity: an uncalibrated 2.3 deg heading misalignment at 1.5 m/s is a 0.06 m/s cross-track
+  // error all along (paper fig. 4); calibrated, only the DVL noise remains (~3 mm/s).
+  EXPECT_GT(v_none, 0.04);
+  EXPECT_GT(v_none, 10.0 * v_known);
 }
 
 // Each run's seed depends on (master seed, trajectory, run index) only: the thread count and

@@ -43,18 +43,7 @@ class LineParser {
   explicit LineParser(LineOptions opt) noexcept : lines_(opt) {}
 
   /// One framing step; on good, message() holds the decoded message.
-  FrameResult step(std::span<const std::uint8_t> in, MonoTimeNs t_rx_ns) noexcept {
-    const FrameResult r = lines_.step(in);
-    if (r.status == FrameStatus::bad) { counters_.add(r.reason); return r; }
-    if (r.status != FrameStatus::good) return r;
-    const RejectReason why = Decode(lines_.line(), t_rx_ns, message_);
-    if (why != RejectReason::none) {
-      counters_.add(why);
-      return FrameResult::bad(why, r.consumed);
-    }
-    counters_.add_good();
-    return r;
-  }
+  FrameResult step(std::span<const std::uint8_t> in, MonoTimeNs t_rx_ns) noexcept;
 
   /// Runs step() over the whole chunk, calling on_message(const Message&,
   /// std::string_view line) for every good message.
@@ -64,10 +53,7 @@ class LineParser {
   }
 
   /// End of the byte stream: counts a truncated last line or trailing garbage.
-  void finish() noexcept {
-    const RejectReason r = lines_.end_of_stream();
-    if (r != RejectReason::none) counters_.add(r);
-  }
+  void finish() noexcept;
 
   const Message& message() const noexcept { return message_; }
   const RejectCounters& counters() const noexcept { return counters_; }
@@ -77,5 +63,29 @@ class LineParser {
   Message message_;
   RejectCounters counters_;
 };
+
+// step() and finish() are not inline: each protocol's .cpp instantiates its
+// parser next to its decode function (`template class LineParser<...>;`) and
+// its header declares that instantiation `extern template`.
+template <std::size_t Capacity, class Message, LineDecodeFn<Message> Decode>
+FrameResult LineParser<Capacity, Message, Decode>::step(std::span<const std::uint8_t> in,
+                                                        MonoTimeNs t_rx_ns) noexcept {
+  const FrameResult r = lines_.step(in);
+  if (r.status == FrameStatus::bad) { counters_.add(r.reason); return r; }
+  if (r.status != FrameStatus::good) return r;
+  const RejectReason why = Decode(lines_.line(), t_rx_ns, message_);
+  if (why != RejectReason::none) {
+    counters_.add(why);
+    return FrameResult::bad(why, r.consumed);
+  }
+  counters_.add_good();
+  return r;
+}
+
+template <std::size_t Capacity, class Message, LineDecodeFn<Message> Decode>
+void LineParser<Capacity, Message, Decode>::finish() noexcept {
+  const RejectReason r = lines_.end_of_stream();
+  if (r != RejectReason::none) counters_.add(r);
+}
 
 }  // namespace drivers

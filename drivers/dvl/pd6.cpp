@@ -176,3 +176,5 @@ RejectReason decode_pd6(std::string_view line, MonoTimeNs t_rx_ns, Pd6Message& o
 }
 
 }  // namespace drivers::dvl
+
+template class drivers::LineParser<128, drivers::dvl::Pd6Message, drivers::dvl::decode_pd6>;  // Pd6Parser (see line_parser.hpp)

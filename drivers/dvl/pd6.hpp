@@ -93,3 +93,6 @@ class Pd6Parser : public LineParser<128, Pd6Message, decode_pd6> {
 };
 
 }  // namespace drivers::dvl
+
+// Pd6Parser's step()/finish() are compiled once, in pd6.cpp (see line_parser.hpp).
+extern template class drivers::LineParser<128, drivers::dvl::Pd6Message, drivers::dvl::decode_pd6>;

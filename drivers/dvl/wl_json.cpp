@@ -302,3 +302,5 @@ std::string encode_wl_velocity(const WlVelocity& v) {
 }
 
 }  // namespace drivers::dvl
+
+template class drivers::LineParser<drivers::dvl::kWlMaxLine, drivers::dvl::WlMessage, drivers::dvl::decode_wl_json>;  // WlJsonParser (see line_parser.hpp)

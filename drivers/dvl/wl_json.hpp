@@ -60,3 +60,6 @@ std::string encode_wl_calibrate_gyro();
 std::string encode_wl_velocity(const WlVelocity& v);
 
 }  // namespace drivers::dvl
+
+// WlJsonParser's step()/finish() are compiled once, in wl_json.cpp (see line_parser.hpp).
+extern template class drivers::LineParser<drivers::dvl::kWlMaxLine, drivers::dvl::WlMessage, drivers::dvl::decode_wl_json>;

@@ -176,3 +176,5 @@ std::string encode_wl_serial_velocity(const WlVelocity& v) {
 }
 
 }  // namespace drivers::dvl
+
+template class drivers::LineParser<drivers::dvl::kWlSerialMaxLine, drivers::dvl::WlMessage, drivers::dvl::decode_wl_serial>;  // WlSerialParser (see line_parser.hpp)

@@ -43,3 +43,6 @@ std::string encode_wl_serial_set_config(const WlConfig& c);   ///< wcs,...
 std::string encode_wl_serial_velocity(const WlVelocity& v);
 
 }  // namespace drivers::dvl
+
+// WlSerialParser's step()/finish() are compiled once, in wl_serial.cpp (see line_parser.hpp).
+extern template class drivers::LineParser<drivers::dvl::kWlSerialMaxLine, drivers::dvl::WlMessage, drivers::dvl::decode_wl_serial>;

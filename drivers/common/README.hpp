@@ -26,6 +26,7 @@
 //   frame_buffer.hpp      FrameBuffer<Capacity>: fixed-capacity byte buffer for
 //                         binary framers (append what fits, look at the bytes,
 //                         discard a prefix). No allocation.
+//   hex.hpp               hex_value(): one hex digit (either case) -> 0..15 / -1.
 //   crc.hpp               constexpr table-driven CRC (Rocksoft/Williams model:
 //                         width, poly, init, refin, refout, xorout) with ready
 //                         presets crc8_07 (Water Linked wrz), crc16_modbus

@@ -7,16 +7,10 @@
 #include <cstring>
 
 #include "drivers/common/crc.hpp"
+#include "drivers/common/hex.hpp"
 
 namespace drivers::dvl {
 namespace {
-
-int hex_value(char c) noexcept {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  return -1;
-}
 
 /// Splits on `sep` into at most N views; returns the count, or N+1 if more.
 template <std::size_t N>

@@ -1,14 +1,9 @@
 #include "drivers/nmea/sentence.hpp"
 
+#include "drivers/common/hex.hpp"
+
 namespace drivers::nmea {
 namespace {
-
-int hex_value(char c) noexcept {
-  if (c >= '0' && c <= '9') return c - '0';
-  if (c >= 'A' && c <= 'F') return c - 'A' + 10;
-  if (c >= 'a' && c <= 'f') return c - 'a' + 10;
-  return -1;
-}
 
 bool is_address_char(char c) noexcept {
   return (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');

@@ -13,22 +13,14 @@
 #include "drivers/pps/kernel_pps_source.hpp"
 #include "drivers/pps/pulse_reader.hpp"
 #include "drivers/pps/test_pulse_source.hpp"
+#include "io_test_util.hpp"
 
 using namespace drivers;
 using namespace std::chrono_literals;
 
 namespace {
 
-template <class Pred>
-bool run_until(boost::asio::io_context& io, Pred done, std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    if (io.stopped()) io.restart();
-    io.run_for(5ms);
-  }
-  return true;
-}
+using io_test::run_until;
 
 bool fd_is_open(int fd) { return fcntl(fd, F_GETFD) != -1; }
 

@@ -15,6 +15,7 @@
 #include "drivers/transport/serial_transport.hpp"
 #include "drivers/transport/tcp_client_transport.hpp"
 #include "drivers/transport/udp_receiver_transport.hpp"
+#include "io_test_util.hpp"
 #include "kvh_test_util.hpp"
 #include "socat_pty.hpp"
 
@@ -27,16 +28,7 @@ namespace {
 
 constexpr BackoffOptions kFastBackoff{20ms, 200ms};
 
-template <class Pred>
-bool run_until(asio::io_context& io, Pred done, std::chrono::milliseconds timeout) {
-  const auto deadline = std::chrono::steady_clock::now() + timeout;
-  while (!done()) {
-    if (std::chrono::steady_clock::now() > deadline) return false;
-    if (io.stopped()) io.restart();
-    io.run_for(5ms);
-  }
-  return true;
-}
+using io_test::run_until;
 
 std::vector<std::uint8_t> kvh_stream(int first_seq, int n) {
   std::vector<std::uint8_t> s;

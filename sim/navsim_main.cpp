@@ -9,6 +9,7 @@
 #include "sim/cli_options.hpp"
 #include "sim/export_csv.hpp"
 #include "sim/sensor_streams.hpp"
+#include "sim/wire_export.hpp"
 #ifdef NAVSIM_HAS_RUN
 #include "sim/commands.hpp"
 #endif
@@ -24,11 +25,28 @@ int main(int argc, char** argv) {
   sim::add_scenario_options(*ex, ex_opt);
   ex->add_option("--out", out_dir, "output directory")->required();
   ex->add_option("--truth-rate-hz", truth_rate_hz, "truth.csv rate (default: every IMU sample)");
+  bool wire = false;
+  std::string wire_utc_start = "2026-01-01T00:00:00Z";
+  ex->add_flag("--wire", wire,
+               "also write the sensors' wire formats: imu.kvh (KVH 1750 format A, delta angle rad, delta velocity "
+               "m/s), gnss.nmea (GPGGA/RMC/GST/ZDA; outages: GGA quality 0, RMC V), dvl.jsonl (Water Linked "
+               "velocity reports), depth.prvat (Valeport $PRVAT)");
+  ex->add_option("--wire-utc-start", wire_utc_start,
+                 "UTC of simulated time 0 for --wire: YYYY-MM-DDTHH:MM:SS[.fff]Z or Unix seconds")
+      ->capture_default_str();
   ex->callback([&] {
     const sim::Scenario sc = sim::build_scenario(ex_opt);
     const sim::Truth truth = sim::make_truth(sc);
     const sim::SensorStreams st = sim::generate_streams(sc, truth);
+    sim::WireOptions wire_opt;
+    if (wire) wire_opt.utc_start_unix_ns = sim::parse_wire_utc_start(wire_utc_start);  // before writing anything
     sim::export_csv(sc, truth, st, out_dir, truth_rate_hz);
+    if (wire) {
+      const sim::WireCounts c = sim::export_wire(sc, st, out_dir, wire_opt);
+      std::fprintf(stderr, "navsim export --wire: %zu KVH frames, %zu NMEA sentences (%zu fixes, %zu no-fix epochs), "
+                   "%zu DVL reports, %zu $PRVAT\n",
+                   c.kvh_frames, c.nmea_sentences, c.gnss_fixes, c.gnss_no_fix, c.dvl_reports, c.depth_sentences);
+    }
     std::fprintf(stderr, "navsim export: %s, %.0f m, %.0f s: %zu IMU, %zu GNSS, %zu DVL, %zu depth samples -> %s\n",
                  truth.trajectory().name().c_str(), truth.trajectory().length_m(), sim::run_duration_s(sc, truth),
                  st.imu.size(), st.gnss.size(), st.dvl.size(), st.depth.size(), out_dir.c_str());

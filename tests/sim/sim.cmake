@@ -1,5 +1,6 @@
 # Simulator tests (sim/): one program per file.
-foreach(t strapdown_reproduction_test trajectory_test sensor_noise_test scenario_test export_test run_test)
+foreach(t strapdown_reproduction_test trajectory_test sensor_noise_test scenario_test export_test run_test
+        wire_export_test)
   if(EXISTS "${CMAKE_CURRENT_SOURCE_DIR}/${t}.cpp" AND TARGET sim)
     add_executable(sim_${t} ${t}.cpp)
     target_link_libraries(sim_${t} PRIVATE sim GTest::gtest_main navd_warnings)
@@ -9,3 +10,7 @@ foreach(t strapdown_reproduction_test trajectory_test sensor_noise_test scenario
     gtest_discover_tests(sim_${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS sim)
   endif()
 endforeach()
+if(TARGET sim_wire_export_test AND TARGET navdecode)  # it also decodes the --wire files with navdecode
+  target_compile_definitions(sim_wire_export_test PRIVATE NAVDECODE_EXE="$<TARGET_FILE:navdecode>")
+  add_dependencies(sim_wire_export_test navdecode)
+endif()

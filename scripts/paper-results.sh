@@ -19,4 +19,5 @@ mc set2-gnss-velocity --set 2 --gnss-velocity on
 mc set1-realistic-gnss --set 1 --scenario "$root/config/sim/realistic-gnss.toml"
 echo "== calibration-effect"; "$navsim" calibration-effect --out "$out/calibration-effect" > "$out/calibration-effect.json"
 echo "== outage"; "$navsim" outage --out "$out/outage" > "$out/outage.json"
+echo "== validation leg"; "$navsim" outage --scenario "$root/config/sim/validation-leg.toml" --out "$out/validation-leg" > "$out/validation-leg.json"
 echo "results in $out"

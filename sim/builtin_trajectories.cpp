@@ -71,8 +71,8 @@ Trajectory rectangle(const TrajectoryOptions& o, Rng* rng) {
   return Trajectory("traj02", std::move(b.segs));
 }
 
-Trajectory figure_eight(const TrajectoryOptions& o, Rng* rng) {
-  Builder b{o, rng, {}};
+/// Start and the two eights of TRAJ03 (without the final stop).
+void add_figure_eight(Builder& b, const TrajectoryOptions& o) {
   // Two eights: 8 legs' worth of straight (L = R closes the eight) and four 270-degree turns.
   const double blend_m = 4 * o.speed_mps * o.turn_blend_s;
   double r = o.turn_radius_m;
@@ -86,8 +86,26 @@ Trajectory figure_eight(const TrajectoryOptions& o, Rng* rng) {
     b.arc(-270, r);
     b.leg(i == 0 ? 2 * l : l);
   }
+}
+
+Trajectory figure_eight(const TrajectoryOptions& o, Rng* rng) {
+  Builder b{o, rng, {}};
+  add_figure_eight(b, o);
   b.stop();
   return Trajectory("traj03", std::move(b.segs));
+}
+
+/// The calibration-ux validation: the paper's 2400 m figure-eight, then a straight transit of
+/// length_m - 2400 m on which GNSS can be withheld (reciprocal legs would hide heading errors).
+Trajectory figure_eight_then_transit(const TrajectoryOptions& o, Rng* rng) {
+  constexpr double kEight_m = 2400.0;
+  TrajectoryOptions eight = o;
+  eight.length_m = kEight_m;
+  Builder b{eight, rng, {}};
+  add_figure_eight(b, eight);
+  b.leg(positive(o.length_m - kEight_m, "traj03-transit (length_m must exceed 2400 m)"));
+  b.stop();
+  return Trajectory("traj03-transit", std::move(b.segs));
 }
 
 Trajectory straight_line(const TrajectoryOptions& o) {
@@ -101,7 +119,7 @@ Trajectory straight_line(const TrajectoryOptions& o) {
 }  // namespace
 
 const std::vector<std::string>& builtin_trajectory_names() {
-  static const std::vector<std::string> names{"traj01", "traj02", "traj03", "straight", "stationary"};
+  static const std::vector<std::string> names{"traj01", "traj02", "traj03", "traj03-transit", "straight", "stationary"};
   return names;
 }
 
@@ -110,9 +128,10 @@ Trajectory make_trajectory(const TrajectoryOptions& o, Rng* rng) {
   if (o.name == "traj01") return snake(o, rng);
   if (o.name == "traj02") return rectangle(o, rng);
   if (o.name == "traj03") return figure_eight(o, rng);
+  if (o.name == "traj03-transit") return figure_eight_then_transit(o, rng);
   if (o.name == "straight") return straight_line(o);
   if (o.name == "stationary") return Trajectory("stationary", {hold(o.stationary_s)});
-  throw std::invalid_argument("unknown trajectory '" + o.name + "' (traj01, traj02, traj03, straight, stationary)");
+  throw std::invalid_argument("unknown trajectory '" + o.name + "' (traj01, traj02, traj03, traj03-transit, straight, stationary)");
 }
 
 }  // namespace sim

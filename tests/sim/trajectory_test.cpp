@@ -205,3 +205,20 @@ TEST(Waves, MediumCalmSeaAmplitudes) {
 }
 
 }  // namespace
+
+TEST(Trajectory, FigureEightThenTransitIsTheEightPlusAStraightLeg) {
+  sim::TrajectoryOptions o;
+  o.name = "traj03-transit";
+  o.length_m = 6000.0;
+  const sim::Trajectory t = sim::make_trajectory(o, nullptr);
+  EXPECT_NEAR(t.length_m(), 6000.0, 1.0);
+  o.name = "traj03";
+  o.length_m = 2400.0;
+  const sim::Trajectory eight = sim::make_trajectory(o, nullptr);
+  // The calibration part is the paper's figure-eight: the transit adds only straight running at
+  // the cruise speed (3600 m at 1.5 m/s = 2400 s).
+  EXPECT_NEAR(t.duration_s() - eight.duration_s(), 3600.0 / o.speed_mps, 1.0);
+  o.name = "traj03-transit";
+  o.length_m = 2000.0;  // too short for the eight
+  EXPECT_THROW(sim::make_trajectory(o, nullptr), std::invalid_argument);
+}

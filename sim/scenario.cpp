@@ -306,8 +306,11 @@ void validate(const Scenario& s) {
   const std::string& f = s.source;
   auto bad = [&](const std::string& key, const std::string& why) { throw ScenarioError(f + ": " + key + ": " + why); };
   const auto& names = builtin_trajectory_names();
-  if (std::find(names.begin(), names.end(), s.trajectory.name) == names.end())
-    bad("trajectory.name", "unknown trajectory '" + s.trajectory.name + "' (traj01, traj02, traj03, straight, stationary)");
+  if (std::find(names.begin(), names.end(), s.trajectory.name) == names.end()) {
+    std::string list;
+    for (const std::string& n : names) list += (list.empty() ? "" : ", ") + n;
+    bad("trajectory.name", "unknown trajectory '" + s.trajectory.name + "' (" + list + ")");
+  }
   if (!(std::abs(s.start.lat_deg) <= 85.0)) bad("start.lat_deg", "must be within +-85 deg (NED mechanization)");
   if (s.imu.rate_hz < s.dvl.rate_hz || s.imu.rate_hz < s.gnss.rate_hz || s.imu.rate_hz < s.depth.rate_hz)
     bad("imu.rate_hz", "aiding rates must not exceed the IMU rate");

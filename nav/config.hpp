@@ -121,10 +121,10 @@ struct NavigatorConfig {
   /// Per measurement kind (indexed by MeasurementKind); < 0 uses gate_probability, >= 1 disables
   /// the gate for that kind (e.g. to reproduce an ungated, uncalibrated DVL).
   std::array<double, 6> gate_probability_by_kind{-1, -1, -1, -1, -1, -1};
-  /// GNSS positions rejected by the gate for this long in a row mean the INS, not the receiver,
-  /// has drifted (e.g. after a long outage with an optimistic covariance): the position
-  /// covariance is inflated to cover the innovation and the fix is applied (counted as a reset).
-  double gnss_reset_after_s = 10.0;
+  /// GNSS positions (or depths) rejected by the gate for this long in a row mean the INS, not
+  /// the reference, has drifted (e.g. after a long outage with an optimistic covariance): the
+  /// position covariance is inflated to cover the innovation and the fix is applied (a reset).
+  double position_reset_after_s = 10.0;
   double max_latency_s = 0.5;             ///< oldest measurement applied at its time of validity
   std::size_t history_capacity = 1024;    ///< state history ring (>= max_latency * IMU rate)
   double covariance_interval_s = 0.05;    ///< P propagated with an accumulated transition matrix

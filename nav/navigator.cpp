@@ -141,6 +141,28 @@ UpdateResult Navigator::finish(MeasurementKind k, const UpdateResult& r) {
   return r;
 }
 
+template <int M, class Linearize>
+UpdateResult Navigator::apply_resettable(MeasurementKind k, Linearize linearize, Time t_valid, RejectionWatch& watch) {
+  const Linearized<M> m = linearize();
+  UpdateResult r = apply(k, m, t_valid);
+  if (r.status == UpdateStatus::RejectedGate) {
+    if (!watch.active) {
+      watch.active = true;
+      watch.since = t_valid;
+    } else if (seconds_between(watch.since, t_valid) >= config_.position_reset_after_s) {
+      // An absolute position reference rejected for this long means the INS has drifted beyond
+      // its covariance (a long outage, an uncalibrated DVL, a bad start): widen the position
+      // variance along the measured axes to cover the innovation, then take the measurement.
+      const Vec3 var = m.H.template block<M, 3>(0, sx::kPos).cwiseAbs().transpose() * m.y.cwiseAbs2();
+      eskf_->inflate_position_covariance(var);
+      ++solution_.counters.position_resets;
+      r = apply(k, linearize(), t_valid);
+    }
+  }
+  if (r.ok()) watch.active = false;
+  return r;
+}
+
 namespace {
 UpdateResult status_only(UpdateStatus s) {
   UpdateResult r;
@@ -167,22 +189,8 @@ UpdateResult Navigator::update(const GnssPosition& m) {
   UpdateStatus st;
   const Nominal* x = eskf_->nominal_at(m.t_valid, st);
   if (!x) return finish(kind, status_only(st));
-  const Linearized<3> lin = gnss_position_model(*x, m, config_.gnss);
-  UpdateResult r = apply(kind, lin, m.t_valid);
-  if (r.status == UpdateStatus::RejectedGate) {
-    if (!gnss_rejecting_) {
-      gnss_rejecting_ = true;
-      gnss_rejected_since_ = m.t_valid;
-    } else if (seconds_between(gnss_rejected_since_, m.t_valid) >= config_.gnss_reset_after_s) {
-      // Persistent rejection: the INS has drifted beyond its covariance. Cover the innovation
-      // and take the fix (one mechanism for every cause: a long outage, a bad alignment, ...).
-      eskf_->inflate_position_covariance(lin.y.cwiseAbs2());
-      ++solution_.counters.gnss_resets;
-      r = apply(kind, gnss_position_model(*x, m, config_.gnss), m.t_valid);
-    }
-  }
-  if (r.ok()) gnss_rejecting_ = false;
-  return r;
+  return apply_resettable<3>(kind, [&] { return gnss_position_model(*x, m, config_.gnss); }, m.t_valid,
+                             gnss_rejection_);
 }
 
 UpdateResult Navigator::update(const GnssVelocity& m) {
@@ -232,7 +240,7 @@ UpdateResult Navigator::update(const Depth& m) {
   UpdateStatus st;
   const Nominal* x = eskf_->nominal_at(m.t_valid, st);
   if (!x) return finish(kind, status_only(st));
-  return apply(kind, depth_model(*x, m, config_.depth), m.t_valid);
+  return apply_resettable<1>(kind, [&] { return depth_model(*x, m, config_.depth); }, m.t_valid, depth_rejection_);
 }
 
 void Navigator::publish() {

@@ -68,6 +68,13 @@ class Navigator {
   UpdateResult finish(MeasurementKind k, const UpdateResult& r);
   template <int M>
   UpdateResult apply(MeasurementKind k, const Linearized<M>& m, Time t_valid);
+  struct RejectionWatch {
+    bool active = false;
+    Time since;
+  };
+  /// apply() with the covariance reset for persistently rejected position references.
+  template <int M, class Linearize>
+  UpdateResult apply_resettable(MeasurementKind k, Linearize linearize, Time t_valid, RejectionWatch& watch);
 
   NavigatorConfig config_;
   std::unique_ptr<EskfCore> eskf_;
@@ -75,8 +82,7 @@ class Navigator {
   std::unique_ptr<CalibrationManager> calibration_;
   Solution solution_;
   std::array<std::array<double, 4>, kMeasurementKinds> gates_{};  ///< [kind][dof]
-  Time gnss_rejected_since_;
-  bool gnss_rejecting_ = false;
+  RejectionWatch gnss_rejection_, depth_rejection_;
 };
 
 }  // namespace nav

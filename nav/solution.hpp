@@ -47,7 +47,7 @@ struct Counters {
   std::uint64_t imu_samples = 0;
   std::uint64_t imu_rejected = 0;
   std::uint64_t numerical_resets = 0;
-  std::uint64_t gnss_resets = 0;  ///< position covariance resets after persistent GNSS rejection
+  std::uint64_t position_resets = 0;  ///< covariance resets after persistent GNSS/depth rejection
   std::uint64_t count(MeasurementKind k, UpdateStatus s) const {
     return updates[static_cast<std::size_t>(k)][static_cast<std::size_t>(s)];
   }

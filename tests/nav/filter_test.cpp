@@ -268,7 +268,7 @@ TEST(FilterTiming, TooLateAndFutureMeasurementsAreRejected) {
 TEST(FilterGating, PersistentGnssRejectionResetsThePositionCovariance) {
   // After a long outage an INS can drift beyond its own covariance; GNSS must not then be gated
   // out forever. Here the INS position is knocked 300 m off (an unmodelled jump): the gate rejects
-  // the fixes for gnss_reset_after_s, then the covariance is reset and the fixes are taken again.
+  // the fixes for position_reset_after_s, then the covariance is reset and the fixes are taken again.
   Fixture f;
   const Vec3 jump(200.0, -220.0, 0.0);
   int rejected = 0, accepted_after = 0;
@@ -282,8 +282,8 @@ TEST(FilterGating, PersistentGnssRejectionResetsThePositionCovariance) {
       if (r.ok() && rejected > 0) ++accepted_after;
     }
   }
-  EXPECT_EQ(f.nav.solution().counters.gnss_resets, 1u);
-  EXPECT_NEAR(rejected, f.cfg.gnss_reset_after_s + 1, 1.0);  // one fix per second until the reset
+  EXPECT_EQ(f.nav.solution().counters.position_resets, 1u);
+  EXPECT_NEAR(rejected, f.cfg.position_reset_after_s + 1, 1.0);  // one fix per second until the reset
   EXPECT_GT(accepted_after, 15);
   // The solution follows the (shifted) fixes within a few sigma of the GNSS noise.
   const Vec3 err = Earth::wgs84().ned_from_geodetic(Earth::wgs84().displace(f.gen.truth().position, jump),

@@ -2,7 +2,8 @@
 // drivers/kvh). Keys "type":"imu", "seq", "status", "gyro", "accel" are a
 // contract; gyro/accel are the SI increments per sample (rad, m/s) as
 // converted with KvhConfig's *unconfirmed* default units (delta angle in rad,
-// accel in g, 1000 Hz); "gyro_raw"/"accel_raw" are the values on the wire.
+// accel in g, 1000 Hz) unless --rate-hz / --kvh-gyro / --kvh-angle / --kvh-accel say
+// otherwise; "gyro_raw"/"accel_raw" are the values on the wire.
 #include <cstdio>
 
 #include "drivers/kvh/kvh_parser.hpp"
@@ -96,6 +97,10 @@ std::unique_ptr<Decoder> make_kvh(const DecodeOptions& opt) {
     std::fprintf(stderr, "navdecode: kvh1750 --format must be A, B or C\n");
     return nullptr;
   }
+  if (opt.rate_hz > 0.0) cfg.data_rate_hz = opt.rate_hz;
+  if (opt.kvh_gyro == "rate") cfg.gyro_mode = KvhGyroMode::rate;
+  if (opt.kvh_angle == "deg") cfg.angle_unit = KvhAngleUnit::deg;
+  if (opt.kvh_accel == "dv") cfg.accel_mode = KvhAccelMode::delta_velocity_mps;
   return std::make_unique<KvhDecoder>(cfg);
 }
 

@@ -30,6 +30,12 @@ namespace drivers::tools {
 
 struct DecodeOptions {
   std::string format;  ///< "--format": A, B or C (KVH); empty if not given
+  // KVH output settings (=DR, =ANGFMT, =ANGUNITS, accelerometer mode); empty/0 = the parser's
+  // (unconfirmed) defaults.
+  double rate_hz = 0.0;    ///< "--rate-hz"
+  std::string kvh_gyro;    ///< "--kvh-gyro": delta | rate
+  std::string kvh_angle;   ///< "--kvh-angle": rad | deg
+  std::string kvh_accel;   ///< "--kvh-accel": g | dv (delta velocity in m/s)
 };
 
 /// Receives each decoded message as a JSON object.

@@ -43,6 +43,14 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember(names));
   app.add_option("--format,-f", opt.format, "frame format (kvh1750: A, B or C)")
       ->check(CLI::IsMember({"A", "B", "C"}));
+  app.add_option("--rate-hz", opt.rate_hz, "kvh1750: output data rate =DR (default 1000)")
+      ->check(CLI::Range(1.0, 5000.0));
+  app.add_option("--kvh-gyro", opt.kvh_gyro, "kvh1750: gyro output delta | rate (default delta)")
+      ->check(CLI::IsMember({"delta", "rate"}));
+  app.add_option("--kvh-angle", opt.kvh_angle, "kvh1750: angle unit rad | deg (default rad)")
+      ->check(CLI::IsMember({"rad", "deg"}));
+  app.add_option("--kvh-accel", opt.kvh_accel, "kvh1750: accel output g | dv (m/s per sample; default g)")
+      ->check(CLI::IsMember({"g", "dv"}));
   app.add_option("--chunk", chunk, "read size in bytes (exercises split frames)")
       ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 20));
   app.add_option("input", input, "input file, or - for stdin");

@@ -348,6 +348,28 @@ TEST_F(WireExport, NavdecodeDecodesEveryFile) {
   EXPECT_EQ(s.value("samples", 0u), e.st.imu.size());
   EXPECT_EQ(s.value("lost_samples", 1u), 0u);
   EXPECT_EQ(lines, e.st.imu.size() + 1);  // one object per frame + stats
+  {
+    // With the export's settings (100 Hz, delta angle in rad, delta velocity in m/s) navdecode's
+    // SI increments are the simulated ones to float32 resolution (2^-24 relative).
+    const std::string out = e.dir + "/imu.si.jsonl";
+    const std::string cmd = std::string(NAVDECODE_EXE) + " --protocol kvh1750 --format A --rate-hz 100 --kvh-accel dv " +
+                            e.dir + "/imu.kvh > " + out;
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    std::ifstream f(out);
+    std::string line;
+    std::size_t i = 0;
+    while (std::getline(f, line) && i < e.st.imu.size()) {
+      const nlohmann::json j = nlohmann::json::parse(line);
+      if (!j.contains("gyro")) continue;
+      for (int k = 0; k < 3; ++k) {
+        const double g = e.st.imu[i].dtheta_b_rad[k], a = e.st.imu[i].dvel_b_mps[k];
+        EXPECT_NEAR(j["gyro"][k].get<double>(), g, std::fabs(g) * 1.2e-7 + 1e-15);
+        EXPECT_NEAR(j["accel"][k].get<double>(), a, std::fabs(a) * 1.2e-7 + 1e-15);
+      }
+      ++i;
+    }
+    EXPECT_EQ(i, e.st.imu.size());
+  }
 
   s = navdecode_stats("--protocol nmea", e.dir + "/gnss.nmea", lines);
   expect_no_rejects(s, "nmea");

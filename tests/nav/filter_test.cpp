@@ -306,3 +306,23 @@ TEST(FilterGating, PerKindGateCanBeDisabled) {
   g.antenna = Earth::wgs84().displace(g.antenna, Vec3(500, 0, 0));  // GNSS keeps its gate
   EXPECT_EQ(nav.update(g).status, UpdateStatus::RejectedGate);
 }
+
+TEST(FilterGating, PersistentDepthRejectionResetsTheHeightCovariance) {
+  // The same mechanism for the other absolute position reference: a pressure sensor whose surface
+  // datum changed by 50 m (sigma 5 cm) is rejected for position_reset_after_s, then taken.
+  Fixture f;
+  int rejected = 0;
+  for (int k = 1; k <= 2000; ++k) {
+    f.nav.propagate(f.gen.step());
+    if (k % 100 == 0) {
+      Depth d;
+      d.t_valid = f.gen.truth().t;
+      d.depth_m = -f.gen.truth().position.h_m + 50.0;
+      d.sigma_m = 0.05;
+      if (f.nav.update(d).status == UpdateStatus::RejectedGate) ++rejected;
+    }
+  }
+  EXPECT_EQ(f.nav.solution().counters.position_resets, 1u);
+  EXPECT_NEAR(rejected, f.cfg.position_reset_after_s + 1, 1.0);
+  EXPECT_NEAR(-f.nav.solution().position.h_m, -f.gen.truth().position.h_m + 50.0, 0.2);
+}

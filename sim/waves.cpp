@@ -35,20 +35,24 @@ Waves::Waves(const WaveOptions& o, Rng& rng) {
   }
 }
 
+void Waves::add_component(WaveMotion& m, const Component& c, double s, double co) {
+  const double w2 = c.w * c.w;
+  m.heave += c.heave_amp * s;
+  m.heave_rate += c.heave_amp * c.w * co;
+  m.heave_accel -= c.heave_amp * w2 * s;
+  m.pitch += c.pitch_amp * co;
+  m.pitch_rate -= c.pitch_amp * c.w * s;
+  m.pitch_accel -= c.pitch_amp * w2 * co;
+  m.roll += c.roll_amp * co;
+  m.roll_rate -= c.roll_amp * c.w * s;
+  m.roll_accel -= c.roll_amp * w2 * co;
+}
+
 WaveMotion Waves::motion(double t) const {
   WaveMotion m;
   for (const Component& c : comps_) {
     const double s = std::sin(c.w * t + c.phase), co = std::cos(c.w * t + c.phase);
-    const double w2 = c.w * c.w;
-    m.heave += c.heave_amp * s;
-    m.heave_rate += c.heave_amp * c.w * co;
-    m.heave_accel -= c.heave_amp * w2 * s;
-    m.pitch += c.pitch_amp * co;
-    m.pitch_rate -= c.pitch_amp * c.w * s;
-    m.pitch_accel -= c.pitch_amp * w2 * co;
-    m.roll += c.roll_amp * co;
-    m.roll_rate -= c.roll_amp * c.w * s;
-    m.roll_accel -= c.roll_amp * w2 * co;
+    add_component(m, c, s, co);
   }
   return m;
 }
@@ -71,19 +75,9 @@ void Waves::motion_at(double t_mid, const OffsetTable& tab, WaveMotion* out) con
   std::size_t idx = 0;
   for (const Component& c : comps_) {
     const double s0 = std::sin(c.w * t_mid + c.phase), c0 = std::cos(c.w * t_mid + c.phase);
-    const double w2 = c.w * c.w;
     for (int k = 0; k < n; ++k, ++idx) {
       const double s = s0 * tab.cos[idx] + c0 * tab.sin[idx], co = c0 * tab.cos[idx] - s0 * tab.sin[idx];
-      WaveMotion& m = out[k];
-      m.heave += c.heave_amp * s;
-      m.heave_rate += c.heave_amp * c.w * co;
-      m.heave_accel -= c.heave_amp * w2 * s;
-      m.pitch += c.pitch_amp * co;
-      m.pitch_rate -= c.pitch_amp * c.w * s;
-      m.pitch_accel -= c.pitch_amp * w2 * co;
-      m.roll += c.roll_amp * co;
-      m.roll_rate -= c.roll_amp * c.w * s;
-      m.roll_accel -= c.roll_amp * w2 * co;
+      add_component(out[k], c, s, co);
     }
   }
 }

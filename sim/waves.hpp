@@ -58,6 +58,9 @@ class Waves {
   struct Component {
     double w, phase, heave_amp, pitch_amp, roll_amp;
   };
+  /// Adds one component's heave/pitch/roll and their rates and accelerations, given its
+  /// sin and cos at the time of interest.
+  static void add_component(WaveMotion& m, const Component& c, double s, double co);
   std::vector<Component> comps_;
 };
 

@@ -41,7 +41,6 @@ class Aligner {
 
   bool coarse_ready() const;
   Result coarse_result() const;
-  bool moving() const { return moving_; }
 
   /// During Fine: true when a moored pseudo-measurement is due at time t (1 Hz, only while not
   /// under way); the Navigator then applies zero-velocity and position-hold updates.

@@ -275,7 +275,6 @@ DvlCalibration EskfCore::calibration() const {
 }
 
 void EskfCore::set_calibration_estimated(bool estimated) {
-  calibration_estimated_ = estimated;
   mask_.segment<4>(kDvlMis).setConstant(estimated ? 1.0 : 0.0);
 }
 

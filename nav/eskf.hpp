@@ -55,12 +55,10 @@ class EskfCore {
   /// Estimated (true) or held as Schmidt "consider" states (false): their uncertainty still
   /// enters S, but no update changes them.
   void set_calibration_estimated(bool estimated);
-  bool calibration_estimated() const { return calibration_estimated_; }
 
   const StateMat& P() const { return P_; }  ///< flushed to the latest step
   void flush_covariance();
   double gate(int dof) const { return gates_[static_cast<std::size_t>(dof)]; }
-  double last_dt_s() const { return last_dt_s_; }
   Vec3 angular_rate_b_radps() const { return current_.gyro_raw_radps - current_.gyro_bias_radps; }
   Vec3 specific_force_b_mps2() const { return last_f_b_; }
   std::uint64_t numerical_resets() const { return numerical_resets_; }
@@ -89,7 +87,6 @@ class EskfCore {
   std::vector<HistoryEntry> history_;  ///< fixed-capacity ring, allocated once
   std::size_t history_head_ = 0, history_size_ = 0;
   bool initialised_ = false;
-  bool calibration_estimated_ = false;
   bool gnss_bias_estimated_ = false;
   double last_dt_s_ = 0.01;
   Vec3 last_f_b_ = Vec3::Zero();

@@ -56,6 +56,19 @@ const char* to_string(AlignPhase p) {
   return "?";
 }
 
+namespace {
+UpdateResult status_only(UpdateStatus s) {
+  UpdateResult r;
+  r.status = s;
+  return r;
+}
+bool plausible(const Geodetic& g) {
+  return std::isfinite(g.lat_rad) && std::isfinite(g.lon_rad) && std::isfinite(g.h_m) &&
+         std::fabs(g.lat_rad) <= 0.5 * M_PI && std::fabs(g.lon_rad) <= 2.0 * M_PI && std::fabs(g.h_m) < 1e5;
+}
+bool positive_finite(const Vec3& v) { return v.allFinite() && (v.array() > 0.0).all(); }
+}  // namespace
+
 Navigator::Navigator(const NavigatorConfig& config, const DvlCalibration& stored)
     : config_(config),
       eskf_(std::make_unique<EskfCore>(config)),
@@ -70,8 +83,20 @@ Navigator::Navigator(const NavigatorConfig& config, const DvlCalibration& stored
 }
 
 template <int M>
+UpdateResult Navigator::try_update(MeasurementKind k, const Linearized<M>& m, Time t_valid) {
+  return eskf_->update(m, t_valid, gates_[static_cast<std::size_t>(k)][M]);
+}
+
+template <int M>
 UpdateResult Navigator::apply(MeasurementKind k, const Linearized<M>& m, Time t_valid) {
-  return finish(k, eskf_->update(m, t_valid, gates_[static_cast<std::size_t>(k)][M]));
+  return finish(k, try_update(k, m, t_valid));
+}
+
+const Nominal* Navigator::nominal_for(MeasurementKind k, Time t_valid, UpdateResult& rejected) {
+  UpdateStatus st = UpdateStatus::RejectedNotReady;
+  const Nominal* x = filter_running() ? eskf_->nominal_at(t_valid, st) : nullptr;
+  if (!x) rejected = finish(k, status_only(st));
+  return x;
 }
 
 Navigator::~Navigator() = default;
@@ -144,7 +169,7 @@ UpdateResult Navigator::finish(MeasurementKind k, const UpdateResult& r) {
 template <int M, class Linearize>
 UpdateResult Navigator::apply_resettable(MeasurementKind k, Linearize linearize, Time t_valid, RejectionWatch& watch) {
   const Linearized<M> m = linearize();
-  UpdateResult r = apply(k, m, t_valid);
+  UpdateResult r = try_update(k, m, t_valid);
   if (r.status == UpdateStatus::RejectedGate) {
     if (!watch.active) {
       watch.active = true;
@@ -156,25 +181,13 @@ UpdateResult Navigator::apply_resettable(MeasurementKind k, Linearize linearize,
       const Vec3 var = m.H.template block<M, 3>(0, sx::kPos).cwiseAbs().transpose() * m.y.cwiseAbs2();
       eskf_->inflate_position_covariance(var);
       ++solution_.counters.position_resets;
-      r = apply(k, linearize(), t_valid);
+      r = try_update(k, linearize(), t_valid);
     }
   }
   if (r.ok()) watch.active = false;
-  return r;
+  return finish(k, r);  // counted once, with the final outcome
 }
 
-namespace {
-UpdateResult status_only(UpdateStatus s) {
-  UpdateResult r;
-  r.status = s;
-  return r;
-}
-bool plausible(const Geodetic& g) {
-  return std::isfinite(g.lat_rad) && std::isfinite(g.lon_rad) && std::isfinite(g.h_m) &&
-         std::fabs(g.lat_rad) <= 0.5 * M_PI && std::fabs(g.lon_rad) <= 2.0 * M_PI && std::fabs(g.h_m) < 1e5;
-}
-bool positive_finite(const Vec3& v) { return v.allFinite() && (v.array() > 0.0).all(); }
-}  // namespace
 
 UpdateResult Navigator::update(const GnssPosition& m) {
   constexpr auto kind = MeasurementKind::GnssPosition;
@@ -185,10 +198,9 @@ UpdateResult Navigator::update(const GnssPosition& m) {
     aligner_->add_gnss_position(m);
     return finish(kind, status_only(UpdateStatus::RejectedNotReady));
   }
-  if (!filter_running()) return finish(kind, status_only(UpdateStatus::RejectedNotReady));
-  UpdateStatus st;
-  const Nominal* x = eskf_->nominal_at(m.t_valid, st);
-  if (!x) return finish(kind, status_only(st));
+  UpdateResult rejected;
+  const Nominal* x = nominal_for(kind, m.t_valid, rejected);
+  if (!x) return rejected;
   return apply_resettable<3>(kind, [&] { return gnss_position_model(*x, m, config_.gnss); }, m.t_valid,
                              gnss_rejection_);
 }
@@ -201,10 +213,9 @@ UpdateResult Navigator::update(const GnssVelocity& m) {
     aligner_->add_gnss_velocity(m);
     return finish(kind, status_only(UpdateStatus::RejectedNotReady));
   }
-  if (!filter_running()) return finish(kind, status_only(UpdateStatus::RejectedNotReady));
-  UpdateStatus st;
-  const Nominal* x = eskf_->nominal_at(m.t_valid, st);
-  if (!x) return finish(kind, status_only(st));
+  UpdateResult rejected;
+  const Nominal* x = nominal_for(kind, m.t_valid, rejected);
+  if (!x) return rejected;
   if (m.has_vertical) return apply(kind, gnss_velocity_model(*x, m, config_.gnss), m.t_valid);
   return apply(kind, gnss_velocity_horizontal_model(*x, m, config_.gnss), m.t_valid);
 }
@@ -213,10 +224,9 @@ UpdateResult Navigator::update(const GnssHeading& m) {
   constexpr auto kind = MeasurementKind::GnssHeading;
   if (!std::isfinite(m.heading_rad) || !std::isfinite(m.sigma_rad) || m.sigma_rad <= 0 || std::fabs(m.heading_rad) > 4 * M_PI)
     return finish(kind, status_only(UpdateStatus::RejectedInvalid));
-  if (!filter_running()) return finish(kind, status_only(UpdateStatus::RejectedNotReady));
-  UpdateStatus st;
-  const Nominal* x = eskf_->nominal_at(m.t_valid, st);
-  if (!x) return finish(kind, status_only(st));
+  UpdateResult rejected;
+  const Nominal* x = nominal_for(kind, m.t_valid, rejected);
+  if (!x) return rejected;
   return apply(kind, gnss_heading_model(*x, m, config_.gnss), m.t_valid);
 }
 
@@ -225,10 +235,9 @@ UpdateResult Navigator::update(const DvlVelocity& m) {
   if (!m.v_d_mps.allFinite() || (m.has_covariance && !m.cov_d.allFinite()) || m.v_d_mps.norm() > config_.dvl.max_speed_mps)
     return finish(kind, status_only(UpdateStatus::RejectedInvalid));
   if (!m.valid) return finish(kind, status_only(UpdateStatus::RejectedUnavailable));
-  if (!filter_running()) return finish(kind, status_only(UpdateStatus::RejectedNotReady));
-  UpdateStatus st;
-  const Nominal* x = eskf_->nominal_at(m.t_valid, st);
-  if (!x) return finish(kind, status_only(st));
+  UpdateResult rejected;
+  const Nominal* x = nominal_for(kind, m.t_valid, rejected);
+  if (!x) return rejected;
   return apply(kind, dvl_model(*x, m, config_.dvl), m.t_valid);
 }
 
@@ -236,10 +245,9 @@ UpdateResult Navigator::update(const Depth& m) {
   constexpr auto kind = MeasurementKind::Depth;
   if (!std::isfinite(m.depth_m) || !std::isfinite(m.sigma_m) || m.sigma_m <= 0 || m.depth_m < -50.0 || m.depth_m > 12000.0)
     return finish(kind, status_only(UpdateStatus::RejectedInvalid));
-  if (!filter_running()) return finish(kind, status_only(UpdateStatus::RejectedNotReady));
-  UpdateStatus st;
-  const Nominal* x = eskf_->nominal_at(m.t_valid, st);
-  if (!x) return finish(kind, status_only(st));
+  UpdateResult rejected;
+  const Nominal* x = nominal_for(kind, m.t_valid, rejected);
+  if (!x) return rejected;
   return apply_resettable<1>(kind, [&] { return depth_model(*x, m, config_.depth); }, m.t_valid, depth_rejection_);
 }
 

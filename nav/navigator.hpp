@@ -66,8 +66,13 @@ class Navigator {
   void publish();
   bool filter_running() const { return solution_.phase == AlignPhase::Fine || solution_.phase == AlignPhase::Navigating; }
   UpdateResult finish(MeasurementKind k, const UpdateResult& r);
+  /// Gate + update without counting (the caller counts the final outcome once).
+  template <int M>
+  UpdateResult try_update(MeasurementKind k, const Linearized<M>& m, Time t_valid);
   template <int M>
   UpdateResult apply(MeasurementKind k, const Linearized<M>& m, Time t_valid);
+  /// The nominal state at t_valid, or nullptr with the (counted) rejection in `rejected`.
+  const Nominal* nominal_for(MeasurementKind k, Time t_valid, UpdateResult& rejected);
   struct RejectionWatch {
     bool active = false;
     Time since;

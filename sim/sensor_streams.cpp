@@ -19,10 +19,9 @@ double run_duration_s(const Scenario& sc, const Truth& truth) {
 
 std::int64_t imu_period_ns(const Scenario& sc) { return std::llround(1e9 / sc.imu.rate_hz); }
 
-namespace {
-/// Tick times (ns) of a sensor at rate_hz, snapped to the IMU grid, over (0, end_ns].
-std::vector<std::int64_t> ticks(double rate_hz, std::int64_t imu_ns, std::int64_t end_ns) {
+std::vector<std::int64_t> sensor_ticks(double rate_hz, std::int64_t imu_ns, std::int64_t end_ns) {
   std::vector<std::int64_t> out;
+  if (!(rate_hz > 0.0) || imu_ns <= 0) return out;
   for (std::int64_t k = 1;; ++k) {
     const double t = static_cast<double>(k) * 1e9 / rate_hz;
     const std::int64_t snapped = std::llround(t / static_cast<double>(imu_ns)) * imu_ns;
@@ -31,7 +30,6 @@ std::vector<std::int64_t> ticks(double rate_hz, std::int64_t imu_ns, std::int64_
   }
   return out;
 }
-}  // namespace
 
 SensorStreams generate_streams(const Scenario& sc, const Truth& truth) {
   SensorStreams st;
@@ -45,7 +43,7 @@ SensorStreams generate_streams(const Scenario& sc, const Truth& truth) {
 
   if (sc.gnss.enabled) {
     GnssModel gnss(sc.gnss, stream_seed(sc.seed, "gnss"));
-    for (const std::int64_t t : ticks(sc.gnss.rate_hz, dt, end_ns)) {
+    for (const std::int64_t t : sensor_ticks(sc.gnss.rate_hz, dt, end_ns)) {
       const TruthState s = truth.at(static_cast<double>(t) * 1e-9);
       // The receiver keeps tracking (its error process runs) during an outage; nothing is delivered.
       const nav::GnssPosition p = gnss.position(s, nav::Time{t});
@@ -57,12 +55,12 @@ SensorStreams generate_streams(const Scenario& sc, const Truth& truth) {
   }
   if (sc.dvl.enabled) {
     DvlModel dvl(sc.dvl, stream_seed(sc.seed, "dvl"));
-    for (const std::int64_t t : ticks(sc.dvl.rate_hz, dt, end_ns))
+    for (const std::int64_t t : sensor_ticks(sc.dvl.rate_hz, dt, end_ns))
       st.dvl.push_back(dvl.measure(truth.at(static_cast<double>(t) * 1e-9), nav::Time{t}));
   }
   if (sc.depth.enabled) {
     DepthModel depth(sc.depth, stream_seed(sc.seed, "depth"));
-    for (const std::int64_t t : ticks(sc.depth.rate_hz, dt, end_ns))
+    for (const std::int64_t t : sensor_ticks(sc.depth.rate_hz, dt, end_ns))
       st.depth.push_back(depth.measure(truth.at(static_cast<double>(t) * 1e-9), nav::Time{t}));
   }
   return st;

@@ -27,6 +27,9 @@ Truth make_truth(const Scenario& sc);
 /// Simulated duration: scenario.duration_s if > 0, else the trajectory's.
 double run_duration_s(const Scenario& sc, const Truth& truth);
 std::int64_t imu_period_ns(const Scenario& sc);
+/// Tick times (ns) of a sensor at rate_hz, each snapped to the IMU tick nearest k / rate_hz,
+/// over (0, end_ns]; empty for a non-positive rate.
+std::vector<std::int64_t> sensor_ticks(double rate_hz, std::int64_t imu_ns, std::int64_t end_ns);
 /// All streams over (0, duration]. The IMU stream has one sample per tick.
 SensorStreams generate_streams(const Scenario& sc, const Truth& truth);
 

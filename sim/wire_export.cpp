@@ -89,19 +89,6 @@ Utc utc_of(std::int64_t unix_ns) {
   return u;
 }
 
-/// Same grid as sensor_streams.cpp: k-th sample at rate_hz on the IMU tick nearest k / rate_hz.
-std::vector<std::int64_t> epoch_ticks(double rate_hz, std::int64_t imu_ns, std::int64_t end_ns) {
-  std::vector<std::int64_t> out;
-  if (!(rate_hz > 0.0) || imu_ns <= 0) return out;
-  for (std::int64_t k = 1;; ++k) {
-    const double t = static_cast<double>(k) * 1e9 / rate_hz;
-    const std::int64_t snapped = std::llround(t / static_cast<double>(imu_ns)) * imu_ns;
-    if (snapped > end_ns) break;
-    if (out.empty() || snapped > out.back()) out.push_back(snapped);
-  }
-  return out;
-}
-
 void put_nmea(Out& f, const drivers::nmea::Encoded& e, const char* what, std::int64_t t_ns, std::size_t& count) {
   if (!e.ok())
     throw std::runtime_error(std::string("navsim export --wire: NMEA encoder refused ") + what + " at t = " +
@@ -208,7 +195,7 @@ void write_gnss(const Scenario& sc, const SensorStreams& st, const std::string& 
   std::size_t i = 0;
   const std::int64_t end_ns = st.imu.empty() ? 0 : st.imu.back().t.ns;
   if (sc.gnss.enabled) {
-    for (const std::int64_t t : epoch_ticks(sc.gnss.rate_hz, st.imu_period_ns, end_ns)) {
+    for (const std::int64_t t : sensor_ticks(sc.gnss.rate_hz, st.imu_period_ns, end_ns)) {
       for (; i < st.gnss.size() && st.gnss[i].t_valid.ns < t; ++i) epoch(st.gnss[i].t_valid.ns, &st.gnss[i], velocity_of(i));
       if (i < st.gnss.size() && st.gnss[i].t_valid.ns == t) {
         epoch(t, &st.gnss[i], velocity_of(i));

@@ -285,6 +285,9 @@ TEST(FilterGating, PersistentGnssRejectionResetsThePositionCovariance) {
   EXPECT_EQ(f.nav.solution().counters.position_resets, 1u);
   EXPECT_NEAR(rejected, f.cfg.position_reset_after_s + 1, 1.0);  // one fix per second until the reset
   EXPECT_GT(accepted_after, 15);
+  // The fix taken at the reset is counted once, as accepted (not also as a gate rejection).
+  EXPECT_EQ(f.nav.solution().counters.count(MeasurementKind::GnssPosition, UpdateStatus::RejectedGate),
+            static_cast<std::uint64_t>(rejected));
   // The solution follows the (shifted) fixes within a few sigma of the GNSS noise.
   const Vec3 err = Earth::wgs84().ned_from_geodetic(Earth::wgs84().displace(f.gen.truth().position, jump),
                                                     f.nav.solution().position);
@@ -325,4 +328,6 @@ TEST(FilterGating, PersistentDepthRejectionResetsTheHeightCovariance) {
   EXPECT_EQ(f.nav.solution().counters.position_resets, 1u);
   EXPECT_NEAR(rejected, f.cfg.position_reset_after_s + 1, 1.0);
   EXPECT_NEAR(-f.nav.solution().position.h_m, -f.gen.truth().position.h_m + 50.0, 0.2);
+  EXPECT_EQ(f.nav.solution().counters.count(MeasurementKind::Depth, UpdateStatus::RejectedGate),
+            static_cast<std::uint64_t>(rejected));
 }

@@ -4,9 +4,12 @@ add_library(nav STATIC
   alignment.cpp
   calibration_manager.cpp
   chi_square.cpp
+  covariance.cpp
   earth.cpp
   error_model.cpp
   eskf.cpp
+  imu_sample_check.cpp
+  increment_corrections.cpp
   inertial_alignment.cpp
   measurement_models.cpp
   motion_alignment.cpp

@@ -1,6 +1,7 @@
 #include "nav/alignment.hpp"
 
 #include "nav/eskf.hpp"
+#include "nav/imu_sample_check.hpp"
 
 namespace nav {
 
@@ -23,8 +24,7 @@ void Aligner::stop() { active_ = false; }
 
 StepStatus Aligner::add_imu(const ImuSample& s) {
   if (!active_) return StepStatus::RejectedInvalid;
-  if (!s.dtheta_b_rad.allFinite() || !s.dvel_b_mps.allFinite() || !std::isfinite(s.dt_s))
-    return StepStatus::RejectedInvalid;
+  if (check_imu_sample(s) != ImuSampleFault::None) return StepStatus::RejectedInvalid;
   if (s.t <= last_imu_ && moored_->samples() > 0) return StepStatus::RejectedTimeOrder;
   const bool ok_moored = moored_->add(s);
   const bool ok_motion = motion_->add(s);

@@ -105,6 +105,17 @@ std::array<double, 4> sigmas(const DvlCalibration& c) {
 }
 }  // namespace
 
+double scale_factor_sigma_floor(double prior_sigma, double sound_speed_sigma, double sound_speed_tau_s,
+                                double collecting_s) {
+  const double prior_info = prior_sigma > 0.0 ? 1.0 / (prior_sigma * prior_sigma) : 0.0;
+  if (!(sound_speed_sigma > 0.0 && sound_speed_tau_s > 0.0)) return 0.0;
+  // Fisher information on the mean of a stationary Ornstein-Uhlenbeck process observed without
+  // noise over T: (1 + T / (2 tau)) / sigma^2.
+  const double drift_info = (1.0 + std::max(collecting_s, 0.0) / (2.0 * sound_speed_tau_s)) /
+                            (sound_speed_sigma * sound_speed_sigma);
+  return 1.0 / std::sqrt(prior_info + drift_info);
+}
+
 CalibrationManager::CalibrationManager(const CalibrationConfig& cfg, EskfCore& eskf, const DvlCalibration& stored)
     : cfg_(cfg), eskf_(eskf), stored_(stored) {
   window_.resize(static_cast<std::size_t>(std::max(2.0, cfg.stable_window_s)) + 1);
@@ -116,6 +127,19 @@ CalibrationManager::CalibrationManager(const CalibrationConfig& cfg, EskfCore& e
 void CalibrationManager::apply_to_filter(const DvlCalibration& cal, bool estimated) {
   eskf_.set_calibration(cal);
   eskf_.set_calibration_estimated(estimated);
+}
+
+void CalibrationManager::restart_status(const DvlCalibration& estimate) {
+  const std::uint32_t gen = status_.generation + 1;
+  status_ = CalibrationStatus{};
+  status_.generation = gen;
+  status_.stored = stored_;
+  status_.estimate = estimate;
+}
+
+bool CalibrationManager::within_bounds(int i, double value) const {
+  const double bound = i < kScale ? cfg_.max_misalignment_rad : cfg_.max_abs_scale_factor;
+  return std::isfinite(value) && std::fabs(value) <= bound;
 }
 
 void CalibrationManager::set_stored(const DvlCalibration& cal) {
@@ -130,17 +154,12 @@ void CalibrationManager::start_calibration(Time t) {
   start.sigma_misalignment_rad = cfg_.prior_sigma_misalignment_rad;
   start.sigma_scale_factor = cfg_.prior_sigma_scale_factor;
   apply_to_filter(start, false);  // estimation begins once the preconditions hold
-  const DvlCalibration stored = stored_;
-  const std::uint32_t gen = status_.generation + 1;
-  status_ = CalibrationStatus{};
-  status_.generation = gen;
+  restart_status(start);
   status_.mode = CalibrationMode::Calibrate;
   status_.state = CalibrationState::WaitingForPreconditions;
   status_.reason = CalibrationReason::NotAligned;
   status_.paused = true;
   status_.started = t;
-  status_.stored = stored;
-  status_.estimate = start;
   window_head_ = window_size_ = 0;
   last_eval_ = t;
   have_last_step_ = false;
@@ -174,8 +193,7 @@ AcceptResult CalibrationManager::accept(std::array<bool, 4> which, bool force, b
   const auto v = values(est);
   for (int i = 0; i < 4; ++i) {
     if (!which[i]) continue;
-    const bool bounded = i < 3 ? std::fabs(v[i]) <= cfg_.max_misalignment_rad : std::fabs(v[i]) <= cfg_.max_abs_scale_factor;
-    if (!std::isfinite(v[i]) || !bounded) {
+    if (!within_bounds(i, v[i])) {
       r.reason = "estimate outside the sanity bounds";
       return r;
     }
@@ -191,7 +209,7 @@ AcceptResult CalibrationManager::accept(std::array<bool, 4> which, bool force, b
       next.sigma_misalignment_rad[i] = est.sigma_misalignment_rad[i];
     }
   }
-  if (which[3]) {
+  if (which[kScale]) {
     next.scale_factor = est.scale_factor;
     next.sigma_scale_factor = est.sigma_scale_factor;
   }
@@ -204,21 +222,13 @@ AcceptResult CalibrationManager::accept(std::array<bool, 4> which, bool force, b
   r.data_start = status_.started;
   r.data_end = last_step_;
   r.manoeuvre = status_.manoeuvre;
-  const std::uint32_t gen = status_.generation + 1;
-  status_ = CalibrationStatus{};
-  status_.generation = gen;
-  status_.stored = stored_;
-  status_.estimate = stored_;
+  restart_status(stored_);
   return r;
 }
 
 void CalibrationManager::reject() {
   apply_to_filter(stored_, false);
-  const std::uint32_t gen = status_.generation + 1;
-  status_ = CalibrationStatus{};
-  status_.generation = gen;
-  status_.stored = stored_;
-  status_.estimate = stored_;
+  restart_status(stored_);
 }
 
 void CalibrationManager::on_measurement(MeasurementKind kind, UpdateStatus st, Time t) {
@@ -265,37 +275,36 @@ void CalibrationManager::update_preconditions(const Solution& sol) {
   }
 }
 
+void CalibrationManager::track_manoeuvre(const Solution& sol, double dt) {
+  ManoeuvreProgress& m = status_.manoeuvre;
+  m.elapsed_s += dt;
+  const double speed = sol.velocity_n_mps.head<2>().norm();
+  m.speed_mps = speed;
+  if (status_.paused) return;
+  m.collecting_s += dt;
+  m.distance_m += speed * dt;
+  if (speed <= kMovingSpeedMps) return;
+  const double dyaw = wrap_pi(sol.rpy_rad.z() - last_yaw_rad_);
+  m.heading_turned_rad += dyaw;
+  (dyaw > 0 ? m.starboard_turned_rad : m.port_turned_rad) += std::fabs(dyaw);
+  m.loops = (m.port_turned_rad + m.starboard_turned_rad) / kTwoPi;
+  m.min_speed_mps = m.collecting_s <= dt ? speed : std::min(m.min_speed_mps, speed);
+  m.max_speed_mps = std::max(m.max_speed_mps, speed);
+  const bool straight = std::fabs(dyaw) / dt < kStraightRateRadps;
+  straight_s_ = straight ? straight_s_ + dt : 0.0;
+  if (straight && !in_straight_ && straight_s_ >= kStraightLegMin_s) {
+    ++m.straight_legs;
+    in_straight_ = true;
+  }
+  if (!straight) in_straight_ = false;
+}
+
 void CalibrationManager::on_step(const Solution& sol) {
   if (status_.mode != CalibrationMode::Calibrate) return;
   const double dt = have_last_step_ ? seconds_between(last_step_, sol.t) : 0.0;
-  const double yaw = sol.rpy_rad.z();
-  if (have_last_step_ && dt > 0) {
-    ManoeuvreProgress& m = status_.manoeuvre;
-    m.elapsed_s += dt;
-    const double speed = sol.velocity_n_mps.head<2>().norm();
-    m.speed_mps = speed;
-    const double dyaw = wrap_pi(yaw - last_yaw_rad_);
-    if (!status_.paused) {
-      m.collecting_s += dt;
-      m.distance_m += speed * dt;
-      if (speed > kMovingSpeedMps) {
-        m.heading_turned_rad += dyaw;
-        (dyaw > 0 ? m.starboard_turned_rad : m.port_turned_rad) += std::fabs(dyaw);
-        m.loops = (m.port_turned_rad + m.starboard_turned_rad) / kTwoPi;
-        m.min_speed_mps = m.collecting_s <= dt ? speed : std::min(m.min_speed_mps, speed);
-        m.max_speed_mps = std::max(m.max_speed_mps, speed);
-        const bool straight = std::fabs(dyaw) / dt < kStraightRateRadps;
-        straight_s_ = straight ? straight_s_ + dt : 0.0;
-        if (straight && !in_straight_ && straight_s_ >= kStraightLegMin_s) {
-          ++m.straight_legs;
-          in_straight_ = true;
-        }
-        if (!straight) in_straight_ = false;
-      }
-    }
-  }
+  if (have_last_step_ && dt > 0) track_manoeuvre(sol, dt);
   last_step_ = sol.t;
-  last_yaw_rad_ = yaw;
+  last_yaw_rad_ = sol.rpy_rad.z();
   have_last_step_ = true;
   update_preconditions(sol);
   if (seconds_between(last_eval_, sol.t) >= 1.0) {
@@ -304,87 +313,114 @@ void CalibrationManager::on_step(const Solution& sol) {
   }
 }
 
+void CalibrationManager::push_window(const std::array<double, 4>& v) {
+  window_[window_head_] = v;
+  window_head_ = (window_head_ + 1) % window_.size();
+  window_size_ = std::min(window_size_ + 1, window_.size());
+}
+
+double CalibrationManager::window_spread(int i) const {
+  if (window_size_ == 0) return 0.0;
+  double lo = 1e300, hi = -1e300;
+  for (std::size_t k = 0; k < window_size_; ++k) {
+    lo = std::min(lo, window_[k][i]);
+    hi = std::max(hi, window_[k][i]);
+  }
+  return hi - lo;
+}
+
+double CalibrationManager::scale_factor_floor() const {
+  const DvlSpec& dvl = eskf_.config().dvl;
+  return scale_factor_sigma_floor(status_.params[kScale].prior_sigma, dvl.scale_drift_sigma, dvl.scale_drift_tau_s,
+                                  status_.manoeuvre.collecting_s);
+}
+
+// The scale factor's sigma cannot fall below what the sound-speed drift leaves (the floor), and
+// its estimate keeps moving at that level as the drift's information arrives: threshold and
+// band apply to the part the manoeuvre can reduce (docs/navigation.md). Floor 0 without drift.
+std::array<double, 4> CalibrationManager::thresholds() const {
+  return {cfg_.converged_sigma_misalignment_rad.x(), cfg_.converged_sigma_misalignment_rad.y(),
+          cfg_.converged_sigma_misalignment_rad.z(), std::hypot(cfg_.converged_sigma_scale_factor, scale_factor_floor())};
+}
+
+std::array<double, 4> CalibrationManager::stable_bands() const {
+  return {cfg_.stable_band_misalignment_rad.x(), cfg_.stable_band_misalignment_rad.y(),
+          cfg_.stable_band_misalignment_rad.z(), std::hypot(cfg_.stable_band_scale_factor, scale_factor_floor())};
+}
+
+CalibrationManager::ParameterCheck CalibrationManager::evaluate_parameter(int i, double value, double sigma,
+                                                                          double threshold, double band,
+                                                                          bool window_full) {
+  ParameterStatus& p = status_.params[i];
+  p.estimate = value;
+  p.sigma = sigma;
+  p.threshold = threshold;
+  p.information_ratio = sigma > 0 ? p.prior_sigma / sigma : 1.0;
+  p.spread = window_spread(i);
+  ParameterCheck c;
+  c.bounded = within_bounds(i, value);
+  // Roll (alpha) is weakly observable at the surface: it joins the decision only when the
+  // manoeuvre has excited it (sigma well below its prior).
+  const bool excited = sigma < cfg_.insufficient_excitation_ratio * p.prior_sigma;
+  p.required = i != kAlpha || excited;
+  status_.excluded[i] = !p.required;
+  c.stable = window_full && p.spread <= band;
+  const bool was_good = verdict_[i] == ParameterVerdict::Good;
+  c.sigma_ok = sigma <= (was_good ? kHysteresis * threshold : threshold);
+  if (c.sigma_ok && c.stable && c.bounded) p.verdict = ParameterVerdict::Good;
+  else if (!excited && status_.manoeuvre.collecting_s > cfg_.stable_window_s) p.verdict = ParameterVerdict::InsufficientExcitation;
+  else if (p.information_ratio > 1.5) p.verdict = ParameterVerdict::Improving;
+  else p.verdict = ParameterVerdict::Poor;
+  verdict_[i] = p.verdict;
+  // Information progress on a log scale: 0 at the prior, 1 at the threshold.
+  const double need = std::log(std::max(p.prior_sigma / threshold, 1.0 + 1e-9));
+  const double got = std::log(std::max(p.information_ratio, 1.0));
+  c.progress = std::clamp(got / need, 0.0, 1.0);
+  return c;
+}
+
+void CalibrationManager::decide_state(const Solution& sol, bool in_bounds, bool all_sigma, bool window_full,
+                                      bool all_stable) {
+  if (status_.paused) return;
+  CalibrationReason why = CalibrationReason::None;
+  if (!in_bounds) why = CalibrationReason::OutOfBounds;
+  else if (!all_sigma) why = CalibrationReason::SigmaAboveThreshold;
+  else if (!window_full) why = CalibrationReason::WindowNotFilled;
+  else if (!all_stable) why = CalibrationReason::NotStable;
+  if (why == CalibrationReason::None && status_.state != CalibrationState::Converged)
+    status_.convergence_time_s = seconds_between(status_.started, sol.t);
+  status_.state = why == CalibrationReason::None ? CalibrationState::Converged : CalibrationState::Collecting;
+  status_.reason = why;
+}
+
 void CalibrationManager::evaluate(const Solution& sol) {
   const DvlCalibration est = eskf_.calibration();
   status_.estimate = est;
   const auto v = values(est);
   const auto s = sigmas(est);
-  const std::array<double, 4> thr = {cfg_.converged_sigma_misalignment_rad.x(), cfg_.converged_sigma_misalignment_rad.y(),
-                                     cfg_.converged_sigma_misalignment_rad.z(), cfg_.converged_sigma_scale_factor};
-  const std::array<double, 4> band = {cfg_.stable_band_misalignment_rad.x(), cfg_.stable_band_misalignment_rad.y(),
-                                      cfg_.stable_band_misalignment_rad.z(), cfg_.stable_band_scale_factor};
-  if (!status_.paused) {
-    window_[window_head_] = v;
-    window_head_ = (window_head_ + 1) % window_.size();
-    window_size_ = std::min(window_size_ + 1, window_.size());
-  }
+  const auto thr = thresholds();
+  const auto band = stable_bands();
+  if (!status_.paused) push_window(v);
   const bool window_full = window_size_ == window_.size();
 
   bool all_sigma = true, all_stable = true, in_bounds = true;
   double worst_info = 1e300;
   double progress = 1.0;
   for (int i = 0; i < 4; ++i) {
-    ParameterStatus& p = status_.params[i];
-    p.estimate = v[i];
-    p.sigma = s[i];
-    p.threshold = thr[i];
-    p.information_ratio = s[i] > 0 ? p.prior_sigma / s[i] : 1.0;
-    double lo = 1e300, hi = -1e300;
-    for (std::size_t k = 0; k < window_size_; ++k) {
-      lo = std::min(lo, window_[k][i]);
-      hi = std::max(hi, window_[k][i]);
-    }
-    p.spread = window_size_ > 0 ? hi - lo : 0.0;
-    const bool bounded = i < 3 ? std::fabs(v[i]) <= cfg_.max_misalignment_rad : std::fabs(v[i]) <= cfg_.max_abs_scale_factor;
-    in_bounds = in_bounds && bounded && std::isfinite(v[i]);
-    // Roll (alpha) is weakly observable at the surface: it joins the decision only when the
-    // manoeuvre has excited it (sigma well below its prior).
-    const bool excited = s[i] < cfg_.insufficient_excitation_ratio * p.prior_sigma;
-    p.required = i != kAlpha || excited;
-    status_.excluded[i] = !p.required;
-    const bool stable = window_full && p.spread <= band[i];
-    const bool was_good = verdict_[i] == ParameterVerdict::Good;
-    const bool sigma_ok = s[i] <= (was_good ? kHysteresis * thr[i] : thr[i]);
-    ParameterVerdict verdict;
-    if (sigma_ok && stable && bounded) verdict = ParameterVerdict::Good;
-    else if (!excited && status_.manoeuvre.collecting_s > cfg_.stable_window_s) verdict = ParameterVerdict::InsufficientExcitation;
-    else if (p.information_ratio > 1.5) verdict = ParameterVerdict::Improving;
-    else verdict = ParameterVerdict::Poor;
-    verdict_[i] = verdict;
-    p.verdict = verdict;
+    const ParameterCheck c = evaluate_parameter(i, v[i], s[i], thr[i], band[i], window_full);
+    const ParameterStatus& p = status_.params[i];
+    in_bounds = in_bounds && c.bounded;
     if (p.required) {
-      all_sigma = all_sigma && sigma_ok;
-      all_stable = all_stable && stable;
-      // Information progress on a log scale: 0 at the prior, 1 at the threshold.
-      const double need = std::log(std::max(p.prior_sigma / thr[i], 1.0 + 1e-9));
-      const double got = std::log(std::max(p.information_ratio, 1.0));
-      progress = std::min(progress, std::clamp(got / need, 0.0, 1.0));
+      all_sigma = all_sigma && c.sigma_ok;
+      all_stable = all_stable && c.stable;
+      progress = std::min(progress, c.progress);
     }
     if (p.information_ratio < worst_info) {
       worst_info = p.information_ratio;
       status_.weakest = i;
     }
   }
-  if (!status_.paused) {
-    if (!in_bounds) {
-      status_.state = CalibrationState::Collecting;
-      status_.reason = CalibrationReason::OutOfBounds;
-    } else if (!all_sigma) {
-      status_.state = CalibrationState::Collecting;
-      status_.reason = CalibrationReason::SigmaAboveThreshold;
-    } else if (!window_full) {
-      status_.state = CalibrationState::Collecting;
-      status_.reason = CalibrationReason::WindowNotFilled;
-    } else if (!all_stable) {
-      status_.state = CalibrationState::Collecting;
-      status_.reason = CalibrationReason::NotStable;
-    } else {
-      if (status_.state != CalibrationState::Converged)
-        status_.convergence_time_s = seconds_between(status_.started, sol.t);
-      status_.state = CalibrationState::Converged;
-      status_.reason = CalibrationReason::None;
-    }
-  }
+  decide_state(sol, in_bounds, all_sigma, window_full, all_stable);
   const bool converged = status_.state == CalibrationState::Converged;
   status_.progress = converged ? 1.0 : std::min(progress, 0.99);
   set_instruction();

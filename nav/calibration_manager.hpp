@@ -70,7 +70,9 @@ struct ParameterStatus {
   double estimate = 0.0;       ///< rad for angles, - for the scale factor
   double sigma = 0.0;
   double prior_sigma = 0.0;
-  double threshold = 0.0;      ///< sigma needed for convergence
+  /// sigma needed for convergence; for the scale factor hypot(configured, floor), the floor being
+  /// what the modelled sound-speed drift leaves (scale_factor_sigma_floor)
+  double threshold = 0.0;
   double information_ratio = 1.0;  ///< prior sigma / current sigma
   double spread = 0.0;         ///< max - min of the estimate over the stability window
   bool required = true;        ///< part of the convergence decision
@@ -124,6 +126,13 @@ struct AcceptResult {
   ManoeuvreProgress manoeuvre;     ///< what was driven to get it
 };
 
+/// The smallest sigma of the constant scale factor k after `collecting_s` of data when the DVL's
+/// sound-speed scale error is a stationary Gauss-Markov process (sigma, tau) that multiplies the
+/// same vector as k: even a noise-free observation of k + e only averages e down to
+/// sigma / sqrt(1 + T / (2 tau)). Combined with the prior; 0 when no drift is modelled.
+double scale_factor_sigma_floor(double prior_sigma, double sound_speed_sigma, double sound_speed_tau_s,
+                                double collecting_s);
+
 class CalibrationManager {
  public:
   CalibrationManager(const CalibrationConfig& cfg, EskfCore& eskf, const DvlCalibration& stored);
@@ -153,9 +162,25 @@ class CalibrationManager {
   CalibrationMode mode() const { return status_.mode; }
 
  private:
+  struct ParameterCheck {
+    bool bounded = false, sigma_ok = false, stable = false;
+    double progress = 0.0;  ///< information gathered toward the threshold, 0..1
+  };
   void evaluate(const Solution& sol);
+  ParameterCheck evaluate_parameter(int i, double value, double sigma, double threshold, double band,
+                                    bool window_full);
+  void decide_state(const Solution& sol, bool in_bounds, bool all_sigma, bool window_full, bool all_stable);
+  double scale_factor_floor() const;  ///< scale_factor_sigma_floor for this calibration so far
+  std::array<double, 4> thresholds() const;
+  std::array<double, 4> stable_bands() const;
+  void push_window(const std::array<double, 4>& v);
+  double window_spread(int i) const;
+  bool within_bounds(int i, double value) const;
+  void track_manoeuvre(const Solution& sol, double dt);
   void update_preconditions(const Solution& sol);
   void apply_to_filter(const DvlCalibration& cal, bool estimated);
+  /// A fresh status (navigate mode, generation bumped) holding the stored calibration.
+  void restart_status(const DvlCalibration& estimate);
   PilotInstruction next_instruction() const;
   void set_instruction();
 

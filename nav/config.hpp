@@ -61,9 +61,11 @@ struct DvlSpec {
   double reset_max_reported_sigma_mps = 0.05;
   /// Correlated DVL errors (0 = not modelled). The bias is a first-order Gauss-Markov state per
   /// DVL axis (datasheet long-term accuracy, e.g. +-1 mm/s for the RDI Workhorse / Water Linked
-  /// A50). The sound-speed scale error is folded into the scale factor's process noise
-  /// (2 sigma^2 / tau, the Gauss-Markov driving noise): it multiplies the same vector as k, so a
-  /// separate state would only be told apart from k by the prior (docs/navigation.md).
+  /// A50). The sound-speed scale error e (v_d scales by (1+e)/(1+k)) is a first-order
+  /// Gauss-Markov state of its own, apart from the mounting's constant k: the calibration stores
+  /// k, not the water of the calibration run. Since e multiplies the same vector as k, only its
+  /// prior and correlation time tell them apart: that sets a floor on k's sigma
+  /// (docs/navigation.md, "Scale factor and sound speed").
   double bias_sigma_mps = 0.0;
   double bias_tau_s = 300.0;
   double scale_drift_sigma = 0.0;

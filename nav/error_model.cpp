@@ -65,6 +65,7 @@ ErrorModelBlocks error_model_blocks(const ErrorModelPoint& p, const ErrorModelTa
   b.ba_decay = decay(taus.accel_bias_tau_s);
   b.gnss_decay = decay(taus.gnss_bias_tau_s);
   b.dvl_bias_decay = decay(taus.dvl_bias_tau_s);
+  b.sound_speed_decay = decay(taus.dvl_sound_speed_tau_s);
   return b;
 }
 
@@ -86,6 +87,7 @@ StateMat error_model_F(const ErrorModelPoint& p, const ErrorModelTaus& taus) {
   F.block<3, 3>(kAccelBias, kAccelBias) = b.ba_decay * Mat3::Identity();
   F.block<3, 3>(kGnssBias, kGnssBias) = b.gnss_decay * Mat3::Identity();
   F.block<3, 3>(kDvlBias, kDvlBias) = b.dvl_bias_decay * Mat3::Identity();
+  F(kDvlSoundSpeed, kDvlSoundSpeed) = b.sound_speed_decay;
   return F;
 }
 
@@ -109,6 +111,32 @@ void multiply_F(const ErrorModelBlocks& b, const StateMat& M, StateMat& out) {
   out.block<3, N>(kGnssBias, 0) = b.gnss_decay * M.block<3, N>(kGnssBias, 0);
   out.block<3, N>(kDvlBias, 0) = b.dvl_bias_decay * M.block<3, N>(kDvlBias, 0);
   out.block<3, N>(kDvlLever, 0).setZero();
+  out.row(kDvlSoundSpeed) = b.sound_speed_decay * M.row(kDvlSoundSpeed);
+}
+
+UncoupledVec uncoupled_decays(const ErrorModelTaus& taus) {
+  using namespace sx;
+  UncoupledVec d = UncoupledVec::Zero();
+  d.segment<3>(kGnssBias - kCoupledStates).setConstant(decay(taus.gnss_bias_tau_s));
+  d.segment<3>(kDvlBias - kCoupledStates).setConstant(decay(taus.dvl_bias_tau_s));
+  d(kDvlSoundSpeed - kCoupledStates) = decay(taus.dvl_sound_speed_tau_s);
+  return d;
+}
+
+void multiply_F_coupled(const ErrorModelBlocks& b, const CoupledMat& M, CoupledMat& out) {
+  using namespace sx;
+  constexpr int N = kCoupledStates;
+  out.block<3, N>(kPos, 0).noalias() = b.rr * M.block<3, N>(kPos, 0) + M.block<3, N>(kVel, 0);
+  out.block<3, N>(kVel, 0).noalias() = b.vr * M.block<3, N>(kPos, 0);
+  out.block<3, N>(kVel, 0).noalias() += b.vv * M.block<3, N>(kVel, 0);
+  out.block<3, N>(kVel, 0).noalias() += b.vphi * M.block<3, N>(kAtt, 0);
+  out.block<3, N>(kVel, 0).noalias() += b.vba * M.block<3, N>(kAccelBias, 0);
+  out.block<3, N>(kAtt, 0).noalias() = b.phir * M.block<3, N>(kPos, 0);
+  out.block<3, N>(kAtt, 0).noalias() += b.phiv * M.block<3, N>(kVel, 0);
+  out.block<3, N>(kAtt, 0).noalias() += b.phiphi * M.block<3, N>(kAtt, 0);
+  out.block<3, N>(kAtt, 0).noalias() += b.phibg * M.block<3, N>(kGyroBias, 0);
+  out.block<3, N>(kGyroBias, 0) = b.bg_decay * M.block<3, N>(kGyroBias, 0);
+  out.block<3, N>(kAccelBias, 0) = b.ba_decay * M.block<3, N>(kAccelBias, 0);
 }
 
 StateVec process_noise_density(const ImuNoise& imu, const GnssSpec& gnss, const DvlSpec& dvl, double mis_radps,
@@ -125,8 +153,8 @@ StateVec process_noise_density(const ImuNoise& imu, const GnssSpec& gnss, const 
   q.segment<3>(kAccelBias).setConstant(gm(imu.accel_bias_instability_mps2, imu.accel_bias_tau_s) +
                                        imu.accel_rrw_mps2_per_sqrt_s * imu.accel_rrw_mps2_per_sqrt_s);
   q.segment<3>(kDvlMis).setConstant(mis_radps * mis_radps);
-  // The sound-speed scale drift is Gauss-Markov; folded into k as its driving noise 2 sigma^2/tau.
-  q(kDvlScale) = scale_per_s * scale_per_s + gm(dvl.scale_drift_sigma, dvl.scale_drift_tau_s);
+  q(kDvlScale) = scale_per_s * scale_per_s;
+  q(kDvlSoundSpeed) = gm(dvl.scale_drift_sigma, dvl.scale_drift_tau_s);
   q.segment<3>(kDvlBias).setConstant(gm(dvl.bias_sigma_mps, dvl.bias_tau_s));
   q.segment<2>(kGnssBias).setConstant(gm(gnss.bias_sigma_horizontal_m, gnss.bias_tau_s));
   q(kGnssBias + 2) = gm(gnss.bias_sigma_vertical_m, gnss.bias_tau_s);

@@ -3,15 +3,13 @@
 #include <Eigen/Cholesky>
 
 #include "nav/chi_square.hpp"
+#include "nav/imu_sample_check.hpp"
 
 namespace nav {
 
 using namespace sx;
 
 namespace {
-constexpr double kMaxRateRadps = 10.0;      // beyond any FOG IMU's range (~8.7 rad/s)
-constexpr double kMaxSpecificForceMps2 = 300.0;
-constexpr double kMaxImuInterval_s = 1.0;
 constexpr double kDisabledStateVariance = 1e-6;
 // 1 us: a time offset that is not estimated adds nothing measurable to S.
 constexpr double kDisabledTimeOffsetVariance = 1e-12;
@@ -30,19 +28,25 @@ void move_to(Nominal& x, double dt) {
 }
 }  // namespace
 
-EskfCore::EskfCore(const NavigatorConfig& cfg) : cfg_(cfg) {
+namespace {
+ErrorModelTaus taus_of(const NavigatorConfig& cfg) {
+  return ErrorModelTaus{cfg.imu.gyro_bias_tau_s, cfg.imu.accel_bias_tau_s, cfg.gnss.bias_tau_s,
+                        cfg.dvl.bias_sigma_mps > 0.0 ? cfg.dvl.bias_tau_s : 0.0,
+                        cfg.dvl.scale_drift_sigma > 0.0 ? cfg.dvl.scale_drift_tau_s : 0.0};
+}
+}  // namespace
+
+EskfCore::EskfCore(const NavigatorConfig& cfg) : cfg_(cfg), taus_(taus_of(cfg)), covariance_(taus_) {
   P_.setZero();
-  Phi_.setIdentity();
   qc_ = process_noise_density(cfg.imu, cfg.gnss, cfg.dvl, cfg.dvl_misalignment_process_radps, cfg.dvl_scale_process_per_s);
   dvl_bias_estimated_ = cfg.dvl.bias_sigma_mps > 0.0;
-  taus_ = ErrorModelTaus{cfg.imu.gyro_bias_tau_s, cfg.imu.accel_bias_tau_s, cfg.gnss.bias_tau_s,
-                         dvl_bias_estimated_ ? cfg.dvl.bias_tau_s : 0.0};
   gnss_bias_estimated_ = cfg.gnss.bias_sigma_horizontal_m > 0 || cfg.gnss.bias_sigma_vertical_m > 0;
   mask_.setOnes();
   if (!gnss_bias_estimated_) mask_.segment<3>(kGnssBias).setZero();
   if (!cfg.dvl.estimate_time_offset) mask_(kDvlTime) = 0.0;
   if (!dvl_bias_estimated_) mask_.segment<3>(kDvlBias).setZero();
   if (!cfg.dvl.estimate_lever_arm) mask_.segment<3>(kDvlLever).setZero();
+  if (!sound_speed_estimated()) mask_(kDvlSoundSpeed) = 0.0;
   qc_(kDvlTime) = cfg.dvl.estimate_time_offset ? std::pow(cfg.dvl.time_offset_process_s_per_sqrt_s, 2) : 0.0;
   history_.resize(std::max<std::size_t>(cfg.history_capacity, 8));
   set_calibration(DvlCalibration{});
@@ -60,6 +64,7 @@ void EskfCore::reset(const NavState& s, const Vec3& sp, const Vec3& sv, const Ve
   current_.gnss_bias_ned_m.setZero();
   current_.dvl_time_offset_s = 0.0;
   current_.dvl_bias_d_mps.setZero();
+  current_.dvl_sound_speed_scale = 0.0;
   current_.dvl_lever_correction_b_m.setZero();
   current_.accel_n_mps2.setZero();
   current_.angular_accel_b_radps2.setZero();
@@ -81,8 +86,8 @@ void EskfCore::reset(const NavState& s, const Vec3& sp, const Vec3& sv, const Ve
   // Stationary start of the Gauss-Markov bias; when not modelled, 0.1 um/s adds nothing to S.
   P_.diagonal().segment<3>(kDvlBias).setConstant(dvl_bias_estimated_ ? std::pow(cfg_.dvl.bias_sigma_mps, 2) : 1e-14);
   P_.diagonal().segment<3>(kDvlLever).setConstant(std::max(std::pow(cfg_.dvl.lever_arm_sigma_m, 2), 1e-14));
-  Phi_.setIdentity();
-  phi_dt_s_ = 0.0;
+  P_(kDvlSoundSpeed, kDvlSoundSpeed) = sound_speed_estimated() ? std::pow(cfg_.dvl.scale_drift_sigma, 2) : 1e-14;
+  covariance_.restart();
   rate_samples_ = 0;
   history_size_ = 0;
   history_head_ = 0;
@@ -91,10 +96,7 @@ void EskfCore::reset(const NavState& s, const Vec3& sp, const Vec3& sv, const Ve
 }
 
 StepStatus EskfCore::propagate(const ImuSample& s) {
-  if (!finite(s.dtheta_b_rad) || !finite(s.dvel_b_mps) || !std::isfinite(s.dt_s)) return StepStatus::RejectedInvalid;
-  if (!(s.dt_s > 0.0 && s.dt_s <= kMaxImuInterval_s)) return StepStatus::RejectedInvalid;
-  if (s.dtheta_b_rad.norm() > kMaxRateRadps * s.dt_s || s.dvel_b_mps.norm() > kMaxSpecificForceMps2 * s.dt_s)
-    return StepStatus::RejectedInvalid;
+  if (check_imu_sample(s) != ImuSampleFault::None) return StepStatus::RejectedInvalid;
   if (initialised_ && s.t <= current_.nav.t) return StepStatus::RejectedTimeOrder;
 
   const double dt = s.dt_s;
@@ -144,6 +146,8 @@ StepStatus EskfCore::propagate(const ImuSample& s) {
   if (taus_.accel_bias_tau_s > 0) current_.accel_bias_mps2 *= std::exp(-dt / taus_.accel_bias_tau_s);
   if (gnss_bias_estimated_ && taus_.gnss_bias_tau_s > 0) current_.gnss_bias_ned_m *= std::exp(-dt / taus_.gnss_bias_tau_s);
   if (taus_.dvl_bias_tau_s > 0) current_.dvl_bias_d_mps *= std::exp(-dt / taus_.dvl_bias_tau_s);
+  if (taus_.dvl_sound_speed_tau_s > 0)
+    current_.dvl_sound_speed_scale *= std::exp(-dt / taus_.dvl_sound_speed_tau_s);
 
   // The gravity gradient changes by ~1e-3 per 10 km: refresh it only when the vehicle moved.
   if (std::fabs(after.position.lat_rad - gravity_jacobian_at_.lat_rad) > 1e-4 ||
@@ -153,27 +157,13 @@ StepStatus EskfCore::propagate(const ImuSample& s) {
   }
   const ErrorModelPoint point{after.position, after.v_n_mps, after.q_n_b.toRotationMatrix(), ins_.specific_force_n_mps2(),
                               gravity_jacobian_};
-  const ErrorModelBlocks blocks = error_model_blocks(point, taus_);
-  multiply_F(blocks, Phi_, scratch_);
-  Phi_.noalias() += dt * scratch_;
-  phi_dt_s_ += dt;
-  if (phi_dt_s_ >= cfg_.covariance_interval_s) flush_covariance();
+  covariance_.accumulate(error_model_blocks(point, taus_), dt);
+  if (covariance_.elapsed_s() >= cfg_.covariance_interval_s) flush_covariance();
   push_history();
   return StepStatus::Ok;
 }
 
-void EskfCore::flush_covariance() {
-  if (phi_dt_s_ <= 0.0) return;
-  // Trapezoidal Qd = (Phi Qc Phi^T + Qc) T / 2, folded in: P = Phi (P + Qc T/2) Phi^T + Qc T/2.
-  const StateVec half_q = 0.5 * phi_dt_s_ * qc_;
-  P_.diagonal() += half_q;
-  scratch_.noalias() = Phi_ * P_;
-  P_.noalias() = scratch_ * Phi_.transpose();
-  P_.diagonal() += half_q;
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
-  Phi_.setIdentity();
-  phi_dt_s_ = 0.0;
-}
+void EskfCore::flush_covariance() { covariance_.form(P_, qc_); }
 
 void EskfCore::push_history() {
   history_[history_head_] =
@@ -240,7 +230,7 @@ UpdateResult EskfCore::update(const Linearized<M>& m, double gate) {
     return r;
   }
   flush_covariance();
-  const Eigen::Matrix<double, kN, M> PHt = P_ * m.H.transpose();
+  const Eigen::Matrix<double, kN, M> PHt = P_.lazyProduct(m.H.transpose());
   const Eigen::Matrix<double, M, M> S = m.H * PHt + m.R;
   const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
   if (llt.info() != Eigen::Success) {
@@ -259,14 +249,9 @@ UpdateResult EskfCore::update(const Linearized<M>& m, double gate) {
   Eigen::Matrix<double, kN, M> K = llt.solve(PHt.transpose()).transpose();
   K = (mask_.asDiagonal() * K).eval();  // consider states get no correction (Schmidt-Kalman)
   const StateVec dx = K * m.y;
-  // Joseph form: P = (I - K H) P (I - K H)^T + K R K^T, valid for any K (hence for the masked one).
+  // Joseph form, valid for the masked (sub-optimal) K too.
   P_backup_ = P_;
-  StateMat IKH = StateMat::Identity();
-  IKH.noalias() -= K * m.H;
-  scratch_.noalias() = IKH * P_;
-  P_.noalias() = scratch_ * IKH.transpose();
-  P_.noalias() += K * m.R * K.transpose();
-  P_ = 0.5 * (P_ + P_.transpose()).eval();
+  joseph_update<M>(P_, K, PHt, S);
   if (!dx.allFinite() || !P_.allFinite() || (P_.diagonal().array() <= 0.0).any()) {
     P_ = P_backup_;
     ++numerical_resets_;
@@ -277,10 +262,10 @@ UpdateResult EskfCore::update(const Linearized<M>& m, double gate) {
   // Attitude reset: the error after injecting phi_hat is phi' = phi - phi_hat + 1/2 phi_hat x phi
   // (BCH), so P <- G P G^T with G = I + 1/2 [phi_hat x] on the attitude block (Sola 2017, eq. 287).
   const Mat3 G = Mat3::Identity() + 0.5 * skew(Vec3(dx.segment<3>(kAtt)));
-  scratch_.noalias() = P_;
-  P_.block<3, kN>(kAtt, 0).noalias() = G * scratch_.block<3, kN>(kAtt, 0);
-  scratch_.block<3, kN>(kAtt, 0) = P_.block<3, kN>(kAtt, 0);
-  P_.block<kN, 3>(0, kAtt).noalias() = scratch_.block<kN, 3>(0, kAtt) * G.transpose();
+  const Eigen::Matrix<double, 3, kN> rows = G * P_.block<3, kN>(kAtt, 0);
+  P_.block<3, kN>(kAtt, 0) = rows;
+  const Eigen::Matrix<double, kN, 3> cols = P_.block<kN, 3>(0, kAtt) * G.transpose();
+  P_.block<kN, 3>(0, kAtt) = cols;
   r.status = UpdateStatus::Accepted;
   return r;
 }
@@ -301,6 +286,10 @@ void EskfCore::inflate_velocity_covariance(const Vec3& var_ned_m2ps2) {
 
 double EskfCore::dvl_time_offset_sigma_s() const {
   return cfg_.dvl.estimate_time_offset ? std::sqrt(P_(kDvlTime, kDvlTime)) : 0.0;
+}
+
+double EskfCore::dvl_sound_speed_sigma() const {
+  return sound_speed_estimated() ? std::sqrt(P_(kDvlSoundSpeed, kDvlSoundSpeed)) : 0.0;
 }
 
 Vec3 EskfCore::dvl_bias_sigma_d_mps() const {
@@ -326,6 +315,7 @@ void EskfCore::inject(const StateVec& dx) {
   current_.dvl_time_offset_s += dx(kDvlTime);
   current_.dvl_bias_d_mps += dx.segment<3>(kDvlBias);
   current_.dvl_lever_correction_b_m += dx.segment<3>(kDvlLever);
+  current_.dvl_sound_speed_scale += dx(kDvlSoundSpeed);
   // Keep the stored states of the latency window consistent with the corrected present.
   const std::size_t window = std::min<std::size_t>(
       history_size_, static_cast<std::size_t>(cfg_.max_latency_s / std::max(last_dt_s_, 1e-4)) + 2);

@@ -3,9 +3,10 @@
 // calibration estimates; the filter keeps only the error covariance P. After every accepted
 // update the error estimate is fed back into the whole values and reset to zero.
 //
-// Cost control: F is applied block-sparsely and accumulated into a transition matrix Phi over
-// covariance_interval_s; P = Phi P Phi^T + Qd is then formed once per interval and before
-// every update.
+// Cost control: F is applied to the 15 coupled INS states only and accumulated into their
+// transition matrix over covariance_interval_s; P = Phi P Phi^T + Qd is then formed once per
+// interval and before every update, with the other states' scalar transitions applied
+// analytically (nav/covariance.hpp).
 //
 // Latency: every IMU step stores the nominal state in a fixed ring; a measurement stamped in
 // the past is predicted from the stored state nearest its time of validity (within one IMU
@@ -17,6 +18,7 @@
 #include <vector>
 
 #include "nav/config.hpp"
+#include "nav/covariance.hpp"
 #include "nav/error_model.hpp"
 #include "nav/measurement_models.hpp"
 #include "nav/solution.hpp"
@@ -60,9 +62,14 @@ class EskfCore {
   /// DVL velocity bias (DVL frame) and its 1-sigma (zero when not modelled).
   Vec3 dvl_bias_d_mps() const { return current_.dvl_bias_d_mps; }
   Vec3 dvl_bias_sigma_d_mps() const;
+  /// DVL sound-speed scale error e and its 1-sigma (zero when not modelled).
+  double dvl_sound_speed_scale() const { return current_.dvl_sound_speed_scale; }
+  double dvl_sound_speed_sigma() const;
+  bool sound_speed_estimated() const { return cfg_.dvl.scale_drift_sigma > 0.0; }
   /// Adds var_ned to the velocity error variances (covariance reset before re-acquiring the DVL).
   void inflate_velocity_covariance(const Vec3& var_ned_m2ps2);
 
+  const NavigatorConfig& config() const { return cfg_; }
   const StateMat& P() const { return P_; }  ///< flushed to the latest step
   void flush_covariance();
   Vec3 angular_rate_b_radps() const { return current_.gyro_raw_radps - current_.gyro_bias_radps; }
@@ -84,13 +91,11 @@ class EskfCore {
   Nominal current_;
   Nominal at_time_;  ///< scratch for nominal_at()
   StateMat P_;
-  StateMat Phi_;
-  StateMat scratch_;
   StateMat P_backup_;
-  double phi_dt_s_ = 0.0;
   StateVec qc_;
   StateVec mask_;  ///< 1 = estimated, 0 = consider state
   ErrorModelTaus taus_;
+  CovariancePropagator covariance_;
   std::vector<HistoryEntry> history_;  ///< fixed-capacity ring, allocated once
   std::size_t history_head_ = 0, history_size_ = 0;
   bool initialised_ = false;

@@ -3,10 +3,10 @@
 #include <Eigen/SVD>
 #include <cmath>
 
+#include "nav/imu_sample_check.hpp"
+
 namespace nav {
 namespace {
-
-bool finite(const Vec3& v) { return v.allFinite(); }
 
 // (x - sin x) / x^3 and (x^2/2 - 1 + cos x) / x^4, stable for small x (series below 1, whose
 // terms fall by x^2 / ((2k+4)(2k+5)) each, so 10 terms are exact to double precision).
@@ -61,11 +61,13 @@ void InertialFrameAligner::reset() {
 
 bool InertialFrameAligner::add(const ImuSample& s) {
   last_reject_ = Reject::None;
-  if (!finite(s.dtheta_b_rad) || !finite(s.dvel_b_mps) || !std::isfinite(s.dt_s)) {
-    last_reject_ = Reject::NonFinite;
-  } else if (!(s.dt_s > 0.0) || s.dt_s > 1.0) {
-    last_reject_ = Reject::BadInterval;
-  } else if (started_ && s.t <= last_t_) {
+  switch (check_imu_sample(s)) {
+    case ImuSampleFault::None: break;
+    case ImuSampleFault::NonFinite: last_reject_ = Reject::NonFinite; break;
+    case ImuSampleFault::BadInterval: last_reject_ = Reject::BadInterval; break;
+    case ImuSampleFault::Implausible: last_reject_ = Reject::Implausible; break;
+  }
+  if (last_reject_ == Reject::None && started_ && s.t <= last_t_) {
     last_reject_ = Reject::TimeNotIncreasing;
   }
   if (last_reject_ != Reject::None) {
@@ -93,24 +95,14 @@ void InertialFrameAligner::start_from(const ImuSample& s) {
 }
 
 void InertialFrameAligner::integrate(const ImuSample& s) {
-  const Vec3& dth = s.dtheta_b_rad;
-  const Vec3& dv = s.dvel_b_mps;
   const double dt = seconds_between(last_t_, s.t);
+  const CorrectedIncrement c = corrector_.next(s.dtheta_b_rad, s.dvel_b_mps);
 
-  // Two-sample coning (rotation vector) and sculling corrections with the previous increments
-  // (Savage 1998, JGCD 21(1); Groves 2013 ch. 5, precision navigation equations). Both vanish
-  // for the very first sample.
-  const Vec3 phi = dth + (1.0 / 12.0) * prev_dtheta_.cross(dth);
-  const Vec3 dv_rot =
-      dv + 0.5 * dth.cross(dv) + (1.0 / 12.0) * (prev_dtheta_.cross(dv) + prev_dvel_.cross(dth));
-
-  // Velocity and position loci in b0: dV = C_b0_b(k-1) dv_rot; trapezoid for the second integral.
-  const Vec3 dV = q_b0_b_ * dv_rot;
+  // Velocity and position loci in b0: dV = C_b0_b(k-1) dv; trapezoid for the second integral.
+  const Vec3 dV = q_b0_b_ * c.dvel_b_mps;
   p_b0_ += v_b0_ * dt + 0.5 * dV * dt;
   v_b0_ += dV;
-  q_b0_b_ = (q_b0_b_ * quat_from_rotvec(phi)).normalized();
-  prev_dtheta_ = dth;
-  prev_dvel_ = dv;
+  q_b0_b_ = (q_b0_b_ * quat_from_rotvec(c.rotation_b_rad)).normalized();
   last_t_ = s.t;
   elapsed_s_ = seconds_between(t0_, s.t);
 

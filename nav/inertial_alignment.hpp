@@ -9,10 +9,11 @@
 //   C_n_b(t) = C_n(t)_n0 * C_n0_b0 * C_b0_b(t)
 //
 //   * n0 / b0: the NED and body frames at the start, frozen in inertial space;
-//   * C_b0_b(t): integrated from the gyro increments (two-sample coning correction);
+//   * C_b0_b(t): integrated from the gyro increments (coning correction);
 //   * C_n(t)_n0 = exp(-t [w_ie_n x]): Earth rotation at the known latitude (vehicle moored);
 //   * C_n0_b0: a constant, solved as Wahba's problem (SVD) from the pairs
-//       p(t) = int_0^t int_0^s C_b0_b f_b   (IMU, doubly integrated specific force, with sculling)
+//       p(t) = int_0^t int_0^s C_b0_b f_b   (IMU, doubly integrated specific force, with sculling;
+//       both corrections from nav/increment_corrections.hpp)
 //       q(t) = int_0^t int_0^s C_n0_n (-g_n) (the same integral of the known gravity, closed form)
 //     with q(t) = C_n0_b0 p(t) + r0 + v0 t + (bounded wave displacement), r0/v0 the unknown
 //     initial wave displacement/velocity. Both nuisance terms are removed exactly by projecting the
@@ -33,6 +34,7 @@
 
 #include "nav/config.hpp"
 #include "nav/earth.hpp"
+#include "nav/increment_corrections.hpp"
 #include "nav/measurements.hpp"
 #include "nav/rotation.hpp"
 #include "nav/time.hpp"
@@ -42,7 +44,8 @@ namespace nav {
 class InertialFrameAligner {
  public:
   /// Why the last add() was refused (the aligner state is untouched by a refused sample).
-  enum class Reject : std::uint8_t { None, NonFinite, BadInterval, TimeNotIncreasing };
+  /// NonFinite, BadInterval and Implausible are nav::check_imu_sample's faults.
+  enum class Reject : std::uint8_t { None, NonFinite, BadInterval, Implausible, TimeNotIncreasing };
 
   /// approximate_position: latitude (and height, for normal gravity) of the mooring; the
   /// longitude is not used. min_duration_s: C_n_b() returns nullopt before this much data.
@@ -53,8 +56,8 @@ class InertialFrameAligner {
   /// Restart from scratch (keeps position and config).
   void reset();
 
-  /// Feeds one IMU sample. Returns false (and records last_reject()) for non-finite values,
-  /// a non-positive or implausible (> 1 s) interval, or a time that does not advance. A gap in
+  /// Feeds one IMU sample. Returns false (and records last_reject()) for a sample that fails
+  /// nav::check_imu_sample or a time that does not advance. A gap in
   /// the sample stream (missing increments cannot be integrated) restarts the alignment from
   /// this sample; restarts() counts those.
   bool add(const ImuSample& s);
@@ -101,8 +104,7 @@ class InertialFrameAligner {
   Quat q_b0_b_ = Quat::Identity();
   Vec3 v_b0_ = Vec3::Zero();  // int C_b0_b f_b
   Vec3 p_b0_ = Vec3::Zero();  // int int C_b0_b f_b
-  Vec3 prev_dtheta_ = Vec3::Zero();
-  Vec3 prev_dvel_ = Vec3::Zero();
+  IncrementCorrector corrector_;
 
   // running sums for the weighted, projected Wahba problem (t in seconds since t0_):
   // s_t_[j] = sum t^j (j <= 4), s_p_[j] = sum t^j p, s_q_[j] = sum t^j q (j <= 3),

@@ -112,7 +112,8 @@ Vec3 dvl_prediction_rate(const Nominal& x, const DvlSpec& spec) {
   const Vec3 v_b = C_b_n * x.nav.v_n_mps;
   const Vec3 dw_nb = x.angular_accel_b_radps2 + w_nb.cross(C_b_n * w_in_n(x));
   const Vec3 du_b = C_b_n * x.accel_n_mps2 - w_nb.cross(v_b) + dw_nb.cross(Vec3(spec.lever_b_m + x.dvl_lever_correction_b_m));
-  return dvl_to_body(x.dvl_misalignment_rad).transpose() * du_b / (1.0 + x.dvl_scale_factor);
+  return dvl_to_body(x.dvl_misalignment_rad).transpose() * du_b * (1.0 + x.dvl_sound_speed_scale) /
+         (1.0 + x.dvl_scale_factor);
 }
 
 Linearized<3> dvl_model(const Nominal& x, const DvlVelocity& z, const DvlSpec& spec) {
@@ -120,7 +121,8 @@ Linearized<3> dvl_model(const Nominal& x, const DvlVelocity& z, const DvlSpec& s
   const Mat3 C_b_n = C_n_b.transpose();
   const Vec3& a = x.dvl_misalignment_rad;
   const Mat3 C_d_b = dvl_to_body(a).transpose();
-  const double s = 1.0 + x.dvl_scale_factor;
+  // s = (1+k)/(1+e): the mounting's constant scale k over the water's sound-speed part e.
+  const double s = (1.0 + x.dvl_scale_factor) / (1.0 + x.dvl_sound_speed_scale);
   const Vec3 l = spec.lever_b_m + x.dvl_lever_correction_b_m;
   const Vec3 w_nb = body_rate_wrt_nav(x);
   const Vec3 u_b = C_b_n * x.nav.v_n_mps + w_nb.cross(l);
@@ -143,7 +145,8 @@ Linearized<3> dvl_model(const Nominal& x, const DvlVelocity& z, const DvlSpec& s
   m.H.col(kDvlMis + 0) = dC_da * u_b / s;
   m.H.col(kDvlMis + 1) = dC_db * u_b / s;
   m.H.col(kDvlMis + 2) = dC_dg * u_b / s;
-  m.H.col(kDvlScale) = -C_d_b * u_b / (s * s);
+  m.H.col(kDvlScale) = -C_d_b * u_b / (s * (1.0 + x.dvl_scale_factor));
+  m.H.col(kDvlSoundSpeed) = C_d_b * u_b / (1.0 + x.dvl_scale_factor);
   const Vec3 rate = dvl_prediction_rate(x, spec);
   m.H.col(kDvlTime) = -rate;
   m.H.block<3, 3>(0, kDvlBias).setIdentity();

@@ -21,6 +21,7 @@ struct Nominal {
   double dvl_time_offset_s = 0.0;             ///< estimated unknown part (s)
   Vec3 dvl_bias_d_mps = Vec3::Zero();         ///< estimated DVL velocity bias, DVL frame
   Vec3 dvl_lever_correction_b_m = Vec3::Zero(); ///< estimated lever-arm error (added to the configured one)
+  double dvl_sound_speed_scale = 0.0;         ///< estimated sound-speed scale error e
   Vec3 accel_n_mps2 = Vec3::Zero();           ///< d(v_n)/dt over the last interval
   Vec3 angular_accel_b_radps2 = Vec3::Zero(); ///< d(w_ib_b)/dt
 };
@@ -45,8 +46,8 @@ Linearized<1> gnss_heading_model(const Nominal& x, const GnssHeading& z, const G
 ///   C_d_b/(1+k) (C_b_n a_n - w_nb x C_b_n v_n + dw_nb/dt x l),
 ///   dw_nb/dt = dw_ib/dt + w_nb x C_b_n w_in   (w_in's own change neglected, ~1e-9 rad/s^2).
 Vec3 dvl_prediction_rate(const Nominal& x, const DvlSpec& spec);
-/// (1+k) (v_d - b_d) = C_d_b (C_b_n v_n + w_nb_b x l_b)  (paper eq. 1 with the DVL lever arm and
-/// a bias b_d), at the time of validity; l_b = configured + estimated correction; R adds the
+/// (1+k) (v_d - b_d) = (1+e) C_d_b (C_b_n v_n + w_nb_b x l_b)  (paper eq. 1 with the DVL lever
+/// arm, a bias b_d and the sound-speed scale error e), at the time of validity; l_b = configured + estimated correction; R adds the
 /// unmodelled parts: latency jitter, ping average (nav/config.hpp DvlSpec); the time-offset column is -d(predicted)/dt (a later true time of validity
 /// offset means an earlier state: z = h(t - d_tau) = h(t) - d_tau dh/dt).
 Linearized<3> dvl_model(const Nominal& x, const DvlVelocity& z, const DvlSpec& spec);

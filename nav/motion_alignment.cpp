@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "nav/imu_sample_check.hpp"
+
 namespace nav {
 
 MotionAligner::MotionAligner(const Geodetic& approximate_position, const AlignmentConfig& config,
@@ -17,8 +19,7 @@ void MotionAligner::reset() {
 }
 
 bool MotionAligner::add(const ImuSample& s) {
-  if (!s.dtheta_b_rad.allFinite() || !s.dvel_b_mps.allFinite() || !std::isfinite(s.dt_s) ||
-      !(s.dt_s > 0.0) || s.dt_s > 1.0 || (started_ && s.t <= cur_.t)) {
+  if (check_imu_sample(s) != ImuSampleFault::None || (started_ && s.t <= cur_.t)) {
     ++rejected_;
     return false;
   }
@@ -33,21 +34,14 @@ bool MotionAligner::add(const ImuSample& s) {
     cur_ = Snapshot{};
     cur_.t = t_a0_;
   }
-  const Vec3& dth = s.dtheta_b_rad;
-  const Vec3& dv = s.dvel_b_mps;
-  // Two-sample coning and sculling (Savage 1998; Groves 2013 ch. 5).
-  const Vec3 phi = dth + (1.0 / 12.0) * prev_dtheta_.cross(dth);
-  const Vec3 dv_rot =
-      dv + 0.5 * dth.cross(dv) + (1.0 / 12.0) * (prev_dtheta_.cross(dv) + prev_dvel_.cross(dth));
-  const Vec3 dV = cur_.q_a_b * dv_rot;
+  const CorrectedIncrement c = corrector_.next(s.dtheta_b_rad, s.dvel_b_mps);
+  const Vec3 dV = cur_.q_a_b * c.dvel_b_mps;
   const double t_mid = seconds_between(t_a0_, s.t) - 0.5 * s.dt_s;
   cur_.w_a += t_mid * dV;
   cur_.v_a += dV;
-  cur_.q_a_b = (cur_.q_a_b * quat_from_rotvec(phi)).normalized();
-  cur_.rate_b = dth / s.dt_s;
+  cur_.q_a_b = (cur_.q_a_b * quat_from_rotvec(c.rotation_b_rad)).normalized();
+  cur_.rate_b = s.dtheta_b_rad / s.dt_s;
   cur_.t = s.t;
-  prev_dtheta_ = dth;
-  prev_dvel_ = dv;
   ring_[ring_head_] = cur_;
   ring_head_ = (ring_head_ + 1) % kRing;
   if (ring_size_ < kRing) ++ring_size_;

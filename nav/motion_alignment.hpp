@@ -29,6 +29,7 @@
 
 #include "nav/config.hpp"
 #include "nav/earth.hpp"
+#include "nav/increment_corrections.hpp"
 #include "nav/measurements.hpp"
 #include "nav/rotation.hpp"
 #include "nav/time.hpp"
@@ -63,8 +64,8 @@ class MotionAligner {
   /// Latitude/height for gravity, Earth rate and transport rate (e.g. from GNSS positions).
   void set_position(const Geodetic& p) { position_ = p; }
 
-  /// One IMU sample; false for non-finite values, a bad interval or a non-advancing time (state
-  /// untouched). A gap in the stream restarts the alignment.
+  /// One IMU sample; false (state untouched) for a sample that fails nav::check_imu_sample or a
+  /// non-advancing time. A gap in the stream restarts the alignment.
   bool add(const ImuSample& s);
   /// GNSS velocity of the antenna at t_valid (which must lie within the last ~5 s of IMU data).
   /// sigma_h_mps <= 0 uses the options' default. has_vertical = false: v_n.z() is ignored.
@@ -103,7 +104,7 @@ class MotionAligner {
   bool started_ = false;
   Time t_a0_{};
   Snapshot cur_;
-  Vec3 prev_dtheta_ = Vec3::Zero(), prev_dvel_ = Vec3::Zero();
+  IncrementCorrector corrector_;
   std::array<Snapshot, kRing> ring_{};
   std::size_t ring_head_ = 0, ring_size_ = 0;
 

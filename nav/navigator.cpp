@@ -238,8 +238,14 @@ UpdateResult Navigator::update(const GnssVelocity& m) {
   UpdateResult rejected;
   const Nominal* x = nominal_for(kind, m.t_valid, rejected);
   if (!x) return rejected;
-  if (m.has_vertical) return apply(kind, gnss_velocity_model(*x, m, config_.gnss));
-  return apply(kind, gnss_velocity_horizontal_model(*x, m, config_.gnss));
+  // Like a position fix, a GNSS velocity rejected for long means the INS velocity drifted
+  // beyond its covariance (after a stretch of free inertial): widen it and take the fix, else
+  // the velocity would never come back and the position resets would chase it forever.
+  if (m.has_vertical)
+    return apply_resettable<3>(kind, [&] { return gnss_velocity_model(*x, m, config_.gnss); }, m.t_valid,
+                               gnss_velocity_rejection_, sx::kVel);
+  return apply_resettable<2>(kind, [&] { return gnss_velocity_horizontal_model(*x, m, config_.gnss); }, m.t_valid,
+                             gnss_velocity_rejection_, sx::kVel);
 }
 
 UpdateResult Navigator::update(const GnssHeading& m) {
@@ -315,6 +321,8 @@ void Navigator::publish() {
   s.sigma_dvl_time_offset_s = eskf_->dvl_time_offset_sigma_s();
   s.dvl_bias_d_mps = x.dvl_bias_d_mps;
   s.sigma_dvl_bias_d_mps = eskf_->dvl_bias_sigma_d_mps();
+  s.dvl_sound_speed_scale = x.dvl_sound_speed_scale;
+  s.sigma_dvl_sound_speed_scale = eskf_->dvl_sound_speed_sigma();
   s.counters.numerical_resets = eskf_->numerical_resets();
 }
 

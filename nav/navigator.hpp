@@ -80,7 +80,7 @@ class Navigator {
     bool steady = true;          ///< the rejected innovations have not jumped
   };
   /// apply() with the covariance reset for persistently rejected references: the position
-  /// (GNSS, depth; block sx::kPos) or velocity (DVL; sx::kVel) variance is widened to cover the
+  /// (GNSS position, depth; block sx::kPos) or velocity (GNSS velocity, DVL; sx::kVel) variance is widened to cover the
   /// innovation. `reset_allowed` false: the sensor itself is suspect, never reset for it.
   template <int M, class Linearize>
   UpdateResult apply_resettable(MeasurementKind k, Linearize linearize, Time t_valid, RejectionWatch& watch,
@@ -92,7 +92,7 @@ class Navigator {
   std::unique_ptr<CalibrationManager> calibration_;
   Solution solution_;
   std::array<std::array<double, 4>, kMeasurementKinds> gates_{};  ///< [kind][dof]
-  RejectionWatch gnss_rejection_, depth_rejection_, dvl_rejection_;
+  RejectionWatch gnss_rejection_, gnss_velocity_rejection_, depth_rejection_, dvl_rejection_;
 };
 
 }  // namespace nav

@@ -84,6 +84,10 @@ struct Solution {
   double sigma_dvl_time_offset_s = 0.0;  ///< of the estimated part (0 when not estimated)
   Vec3 dvl_bias_d_mps = Vec3::Zero();        ///< estimated DVL velocity bias, DVL frame (0 when not modelled)
   Vec3 sigma_dvl_bias_d_mps = Vec3::Zero();
+  /// Estimated sound-speed scale error e of the DVL (v_d scales by (1+e)/(1+k)) and its 1-sigma
+  /// (0 when not modelled); not part of the stored calibration.
+  double dvl_sound_speed_scale = 0.0;
+  double sigma_dvl_sound_speed_scale = 0.0;
   std::array<MeasurementDiagnostics, kMeasurementKinds> diagnostics{};
   Counters counters;
 };

@@ -5,6 +5,7 @@
 //   b_true = b_est + db; cal_true = cal_est + dcal; gnss_bias_true = gnss_bias_est + db_gnss
 //   dvl_time_offset_true = dvl_time_offset_est + d_tau; dvl_bias_true = dvl_bias_est + db_dvl
 //   dvl_lever_true = lever_b_m (configured) + dvl_lever_est + dl
+//   dvl_sound_speed_true = dvl_sound_speed_est + de (the DVL measures v (1 + e) / (1 + k))
 #pragma once
 #include <Eigen/Core>
 
@@ -22,7 +23,10 @@ constexpr int kGnssBias = 19;  ///< time-correlated GNSS position error N, E, D 
 constexpr int kDvlTime = 22;   ///< unknown part of the DVL time offset (s): true latency - assumed
 constexpr int kDvlBias = 23;  ///< time-correlated DVL velocity bias x, y, z DVL frame (m/s)
 constexpr int kDvlLever = 26; ///< DVL lever-arm error x, y, z body (m): true - configured
-constexpr int kN = 29;
+/// Sound-speed scale error e of the DVL (-), first-order Gauss-Markov: the water's part of the
+/// scale, apart from the mounting's constant k that the calibration stores.
+constexpr int kDvlSoundSpeed = 29;
+constexpr int kN = 30;
 }  // namespace sx
 
 using StateVec = Eigen::Matrix<double, sx::kN, 1>;

@@ -5,7 +5,7 @@ namespace nav {
 void Strapdown::reset(const NavState& s) {
   state_ = s;
   state_.q_n_b.normalize();
-  has_prev_ = false;
+  corrector_.reset();
   f_n_.setZero();
 }
 
@@ -39,25 +39,9 @@ Geodetic integrate_position(const Earth& earth, const Geodetic& p, const Vec3& v
 void Strapdown::step(Time t, const Increments& inc) {
   const Earth& earth = Earth::wgs84();
   const double dt = inc.dt_s;
-  const Vec3& dth = inc.dtheta_b_rad;
-  const Vec3& dv = inc.dvel_b_mps;
-
-  // Two-sample coning and sculling corrections, previous-interval form (Savage 1998,
-  // "Strapdown inertial navigation integration algorithm design", parts 1-2; Groves 2013 eq. 5.97):
-  // rotation vector phi = dth + 1/12 dth_prev x dth;
-  // velocity dv_b = dv + 1/2 dth x dv + 1/12 (dth_prev x dv + dv_prev x dth)
-  //                 + 1/6 dth x (dth x dv)   (third-order rotation term, exact for a constant
-  //                   rate: int_0^T exp(t [w x]) f dt; it removes a rectified vertical error
-  //                   of ~(w dt)^2 g dt / 6 per step under coning).
-  Vec3 phi_b = dth;
-  Vec3 dv_b = dv + 0.5 * dth.cross(dv) + dth.cross(dth.cross(dv)) / 6.0;
-  if (corrections_ && has_prev_) {
-    phi_b += prev_.dtheta_b_rad.cross(dth) / 12.0;
-    dv_b += (prev_.dtheta_b_rad.cross(dv) + prev_.dvel_b_mps.cross(dth)) / 12.0;
-  }
-  if (!corrections_) {
-    dv_b = dv;
-  }
+  const CorrectedIncrement c = corrector_.next(inc.dtheta_b_rad, inc.dvel_b_mps);
+  const Vec3 phi_b = increment_corrections_ ? c.rotation_b_rad : inc.dtheta_b_rad;
+  const Vec3 dv_b = increment_corrections_ ? c.dvel_b_mps : inc.dvel_b_mps;
 
   const Geodetic p0 = state_.position;
   const Vec3 v0 = state_.v_n_mps;
@@ -89,9 +73,6 @@ void Strapdown::step(Time t, const Increments& inc) {
   state_.q_n_b = (quat_from_rotvec(-zeta) * state_.q_n_b * quat_from_rotvec(phi_b)).normalized();
   state_.t = t;
   f_n_ = dt > 0 ? Vec3(dv_f_n / dt) : Vec3::Zero();
-
-  prev_ = inc;
-  has_prev_ = true;
 }
 
 }  // namespace nav

@@ -1,9 +1,10 @@
 // Strapdown inertial mechanization in the local-level NED frame (Savage 1998; Groves 2013
-// ch. 5.4): delta-angle/delta-velocity increments, two-sample coning and sculling
-// corrections, quaternion attitude, Earth-rate, transport-rate and Coriolis terms,
+// ch. 5.4): delta-angle/delta-velocity increments, rotation, coning and sculling
+// corrections (nav/increment_corrections.hpp), quaternion attitude, Earth-rate, transport-rate and Coriolis terms,
 // latitude/longitude/height integration. Works at any IMU rate (50-1000 Hz).
 #pragma once
 #include "nav/earth.hpp"
+#include "nav/increment_corrections.hpp"
 #include "nav/measurements.hpp"
 
 namespace nav {
@@ -33,14 +34,15 @@ class Strapdown {
   NavState& mutable_state() { return state_; }
   /// Specific force in NED of the last interval (for the error model's f x phi term).
   const Vec3& specific_force_n_mps2() const { return f_n_; }
-  /// Enables / disables the coning and sculling corrections (for the comparison test).
-  void set_high_order_corrections(bool on) { corrections_ = on; }
+  /// Off integrates the raw increments as if rate and specific force were constant in the body
+  /// frame over each interval: no rotation, coning or sculling term (the comparison test's
+  /// baseline). On by default.
+  void set_increment_corrections(bool on) { increment_corrections_ = on; }
 
  private:
   NavState state_;
-  Increments prev_;
-  bool has_prev_ = false;
-  bool corrections_ = true;
+  IncrementCorrector corrector_;
+  bool increment_corrections_ = true;
   Vec3 f_n_ = Vec3::Zero();
 };
 

@@ -78,12 +78,29 @@ struct Manoeuvre {
   bool operator==(const Manoeuvre&) const = default;
 };
 
+/// One calibration of the store's history: when, from which data, what was taken.
+struct StoreEntry {
+  std::optional<std::string> accepted_utc;  ///< ISO 8601; none when UTC was unknown at the accept
+  std::int64_t accepted_unix_s = 0;         ///< the same in Unix seconds, 0 when unknown
+  std::string source;                       ///< accept, set (by command: no data window)
+  std::array<bool, 4> parameters{true, true, true, true};  ///< taken from the estimate: alpha, beta, gamma, k
+  CalibrationValues calibration;
+  CalibrationValues sigma;
+  bool has_window = false;                  ///< the data the estimate came from
+  std::optional<std::string> window_start_utc, window_end_utc;  ///< when UTC was known
+  double window_start_t_s = 0.0, window_end_t_s = 0.0;  ///< monotonic, when it was not (null on the wire otherwise)
+  bool has_manoeuvre = false;
+  double distance_m = 0.0, duration_s = 0.0, loops = 0.0;
+  bool operator==(const StoreEntry&) const = default;
+};
+
 /// The calibration store on disk (daemon/record's calibration store).
 struct StoreInfo {
   bool loaded = false;
   std::string message;
   std::int64_t accepted_unix_s = 0;   ///< 0: never accepted
   std::uint64_t history = 0;          ///< accepted calibrations kept
+  std::vector<StoreEntry> entries;    ///< the newest of the history (at most 8), oldest first
   bool operator==(const StoreInfo&) const = default;
 };
 
@@ -121,6 +138,8 @@ struct SensorStatus {
   std::uint64_t reopens = 0;
   std::vector<std::pair<std::string, std::uint64_t>> rejects;  ///< reason -> count
   std::uint64_t queue_overflows = 0;
+  double altitude_m = -1.0;      ///< DVL: altitude above the bottom in its last report; -1 unknown (null on the wire)
+  bool bottom_lock = false;      ///< DVL: its last report claimed bottom lock
   bool operator==(const SensorStatus&) const = default;
 };
 

@@ -1,6 +1,9 @@
 #include "protocol/status_json.hpp"
 
+#include <cmath>
+
 #include "protocol/json_reader.hpp"
+#include "protocol/parameters.hpp"
 
 namespace navd::protocol {
 
@@ -89,14 +92,91 @@ void read(JsonReader r, Manoeuvre& m) {
   r.integer("gaps", m.gaps);
 }
 
+json optional_text(const std::optional<std::string>& s) { return s ? json(*s) : json(); }
+
+/// A number where null means "not applicable": kept as 0 so the struct compares equal.
+void number_or_zero(JsonReader& r, const char* key, double& out) {
+  double v = 0.0;
+  r.number(key, v);
+  out = std::isnan(v) ? 0.0 : v;
+}
+
+json to_json(const StoreEntry& e) {
+  json names = json::array();
+  for (std::size_t i = 0; i < 4; ++i)
+    if (e.parameters[i]) names.push_back(kParameterNames[i]);
+  json window, manoeuvre;
+  if (e.has_window)
+    window = {{"start_utc", optional_text(e.window_start_utc)},
+              {"end_utc", optional_text(e.window_end_utc)},
+              {"start_t_s", e.window_start_utc ? json() : number_or_null(e.window_start_t_s)},
+              {"end_t_s", e.window_end_utc ? json() : number_or_null(e.window_end_t_s)}};
+  if (e.has_manoeuvre)
+    manoeuvre = {{"distance_m", number_or_null(e.distance_m)},
+                 {"duration_s", number_or_null(e.duration_s)},
+                 {"loops", number_or_null(e.loops)}};
+  return {{"accepted_utc", optional_text(e.accepted_utc)},
+          {"accepted_unix_s", e.accepted_unix_s},
+          {"source", e.source},
+          {"parameters", std::move(names)},
+          {"calibration", to_json(e.calibration)},
+          {"sigma", to_json(e.sigma)},
+          {"window", std::move(window)},
+          {"manoeuvre", std::move(manoeuvre)}};
+}
+void read(JsonReader r, StoreEntry& e) {
+  r.optional_string("accepted_utc", e.accepted_utc);
+  r.integer("accepted_unix_s", e.accepted_unix_s);
+  r.string("source", e.source);
+  if (const json* names = r.array("parameters")) {
+    e.parameters = {false, false, false, false};
+    for (const json& n : *names) {
+      const auto i = n.is_string() ? parameter_index(n.get<std::string>()) : std::nullopt;
+      if (!i) {
+        r.fail("parameters", "expected names among alpha, beta, gamma, k, got " + dump_compact(n));
+        return;
+      }
+      e.parameters[static_cast<std::size_t>(*i)] = true;
+    }
+  }
+  read(r.object("calibration"), e.calibration);
+  read(r.object("sigma"), e.sigma);
+  e.has_window = r.has("window") && r.value()["window"].is_object();
+  if (e.has_window) {
+    JsonReader w = r.object("window");
+    w.optional_string("start_utc", e.window_start_utc);
+    w.optional_string("end_utc", e.window_end_utc);
+    number_or_zero(w, "start_t_s", e.window_start_t_s);
+    number_or_zero(w, "end_t_s", e.window_end_t_s);
+  }
+  e.has_manoeuvre = r.has("manoeuvre") && r.value()["manoeuvre"].is_object();
+  if (e.has_manoeuvre) {
+    JsonReader m = r.object("manoeuvre");
+    number_or_zero(m, "distance_m", e.distance_m);
+    number_or_zero(m, "duration_s", e.duration_s);
+    number_or_zero(m, "loops", e.loops);
+  }
+}
+
 json to_json(const StoreInfo& s) {
-  return {{"loaded", s.loaded}, {"message", s.message}, {"accepted_unix_s", s.accepted_unix_s}, {"history", s.history}};
+  json entries = json::array();
+  for (const StoreEntry& e : s.entries) entries.push_back(to_json(e));
+  return {{"loaded", s.loaded},
+          {"message", s.message},
+          {"accepted_unix_s", s.accepted_unix_s},
+          {"history", s.history},
+          {"entries", std::move(entries)}};
 }
 void read(JsonReader r, StoreInfo& s) {
   r.boolean("loaded", s.loaded);
   r.string("message", s.message);
   r.integer("accepted_unix_s", s.accepted_unix_s);
   r.count("history", s.history);
+  s.entries.clear();
+  // Optional: telemetry recorded before navd sent the entries has none.
+  if (r.has("entries"))
+    if (const json* a = r.array("entries"))
+      for (std::size_t i = 0; i < a->size() && r.ok(); ++i) read(r.element("entries", (*a)[i], i), s.entries.emplace_back());
 }
 
 json to_json(const CalibrationInfo& c) {
@@ -159,7 +239,9 @@ json to_json(const SensorStatus& s) {
           {"bytes", s.bytes},
           {"reopens", s.reopens},
           {"rejects", std::move(rejects)},
-          {"queue_overflows", s.queue_overflows}};
+          {"queue_overflows", s.queue_overflows},
+          {"altitude_m", s.altitude_m >= 0.0 ? number_or_null(s.altitude_m) : json()},
+          {"bottom_lock", s.bottom_lock}};
 }
 void read(JsonReader r, SensorStatus& s) {
   r.string("name", s.name);
@@ -182,6 +264,12 @@ void read(JsonReader r, SensorStatus& s) {
     }
   }
   r.count("queue_overflows", s.queue_overflows);
+  // Optional: telemetry recorded before navd sent them has neither.
+  if (r.has("altitude_m")) {
+    r.number("altitude_m", s.altitude_m);
+    if (!(s.altitude_m >= 0.0)) s.altitude_m = -1.0;  // null or absurd: unknown
+  }
+  if (r.has("bottom_lock")) r.boolean("bottom_lock", s.bottom_lock);
 }
 
 json to_json(const AidingStatus& a) {

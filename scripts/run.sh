@@ -50,11 +50,42 @@ for _ in $(seq 1 100); do [[ -S "$run/navd.sock" ]] && break; sleep 0.1; done
 
 status() { "${navctl[@]}" status --json 2>/dev/null || true; }
 field() { grep -o "\"$1\":\"[^\"]*\"" | head -n1 | cut -d'"' -f4; }
+number() { grep -o "\"$1\":[-0-9.eE+]*" | head -n1 | cut -d: -f2 || true; }
 echo "simulated vehicle at ${speed}x real time in $run; navd is aligning (moored in waves)..."
-until status | grep -q '"mode":"navigating"'; do
+# Polled every 0.2 s of wall time, so the alignment time below is the first status seen navigating.
+aligned=""
+until [[ "$aligned" == *'"mode":"navigating"'* ]]; do
   kill -0 "$navd_pid" 2>/dev/null || { echo "navd stopped: see $run/navd.log" >&2; exit 1; }
-  sleep 1
+  sleep 0.2
+  aligned=$(status)
 done
+
+# Alignment report: navd's uptime (simulated s since its start) when it first navigated, and its
+# heading error against the truth row nearest to that status's UTC (truth.csv's t_s is UTC -
+# 2026-01-01T00:00:00Z, sim/wire_export.hpp), with the heading sigma navd claims.
+align_s=$(number uptime_s <<<"$aligned")
+heading_deg=$(number heading_deg <<<"$aligned")
+sigma_heading_deg=$(grep -o '"sigma_attitude_deg":\[[^]]*\]' <<<"$aligned" | tr -d '[]' | cut -d, -f3 || true)
+utc=$(field utc <<<"$aligned" || true)
+truth_yaw() {  # the nearest row once the emulator has written past t (empty until then)
+  awk -F, -v t="$1" 'NR > 1 { d = $1 - t; if (d < 0) d = -d; if (best == "" || d < best) { best = d; yaw = $10 }
+                      if ($1 > t) past = 1 } END { if (past) print yaw }' "$run/truth.csv"
+}
+yaw=""
+if [[ -n "$utc" ]]; then
+  truth_t_s=$(awk -v u="$(date -u -d "$utc" +%s.%N)" -v e="$(date -u -d 2026-01-01T00:00:00Z +%s)" \
+    'BEGIN { printf "%.3f", u - e }')
+  for _ in $(seq 1 50); do yaw=$(truth_yaw "$truth_t_s"); [[ -n "$yaw" ]] && break; sleep 0.1; done
+fi
+printf 'aligned after %.1f s (simulated, navd start to navigating, first status seen)\n' "$align_s"
+if [[ -n "$yaw" && -n "$heading_deg" && -n "$sigma_heading_deg" ]]; then
+  awk -v h="$heading_deg" -v y="$yaw" -v s="$sigma_heading_deg" 'BEGIN {
+    e = h - y; while (e > 180) e -= 360; while (e <= -180) e += 360
+    printf "heading at alignment: %.3f deg, truth %.3f deg, error %+.3f deg; navd sigma %.3f deg (%.1f sigma)\n",
+           h, y, e, s, (e < 0 ? -e : e) / s }'
+else
+  echo "heading at alignment: no truth row or no heading in the status (utc $utc)" >&2
+fi
 "${navctl[@]}" calibration start >/dev/null
 echo "aligned; calibration started: drive the figure-eight (the emulator does)"
 

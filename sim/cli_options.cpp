@@ -3,6 +3,8 @@
 #include <cmath>
 #include <sstream>
 
+#include "nav/config.hpp"
+
 namespace sim {
 
 void add_scenario_options(CLI::App& app, CliOverrides& o) {
@@ -51,11 +53,10 @@ void add_scenario_options(CLI::App& app, CliOverrides& o) {
 
 Scenario build_scenario(const CliOverrides& o) {
   Scenario sc = o.scenario_file.empty() ? Scenario{} : load_scenario(o.scenario_file);
-  constexpr double kDeg = M_PI / 180.0;
   if (o.trajectory) sc.trajectory.name = *o.trajectory;
   if (o.seed) sc.seed = *o.seed;
   if (o.misalignment_deg.size() == 3)
-    sc.dvl.misalignment_rad = Vec3(o.misalignment_deg[0], o.misalignment_deg[1], o.misalignment_deg[2]) * kDeg;
+    sc.dvl.misalignment_rad = Vec3(o.misalignment_deg[0], o.misalignment_deg[1], o.misalignment_deg[2]) * nav::kDegToRad;
   if (o.scale_factor) sc.dvl.scale_factor = *o.scale_factor;
   if (o.lat_deg) sc.start.lat_deg = *o.lat_deg;
   if (o.lon_deg) sc.start.lon_deg = *o.lon_deg;
@@ -91,7 +92,7 @@ Scenario build_scenario(const CliOverrides& o) {
   set(o.dvl_bias_tau_s, sc.dvl.bias_tau_s);
   set(o.dvl_scale_drift_sigma, sc.dvl.scale_drift_sigma);
   set(o.dvl_scale_drift_tau_s, sc.dvl.scale_drift_tau_s);
-  set(o.dvl_tilt_loss_threshold_deg, sc.dvl.tilt_loss_threshold_rad, kDeg);
+  set(o.dvl_tilt_loss_threshold_deg, sc.dvl.tilt_loss_threshold_rad, nav::kDegToRad);
   set(o.dvl_tilt_loss_probability, sc.dvl.tilt_loss_probability);
   if (o.dvl_lever_arm_error_m.size() == 3)
     sc.dvl.lever_arm_error_m = Vec3(o.dvl_lever_arm_error_m[0], o.dvl_lever_arm_error_m[1], o.dvl_lever_arm_error_m[2]);

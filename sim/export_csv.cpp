@@ -6,11 +6,13 @@
 #include <memory>
 #include <stdexcept>
 
+#include "nav/config.hpp"
+
 namespace sim {
 
-namespace {
+using nav::kRadToDeg;
 
-constexpr double kRadToDeg = 180.0 / M_PI;
+namespace {
 
 struct File {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f;

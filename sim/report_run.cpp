@@ -32,6 +32,9 @@ nlohmann::json run_result_json(const RunResult& r) {
   j["dvl_time_offset_est_s"] = r.dvl_time_offset_est_s;
   j["dvl_time_offset_sigma_s"] = r.dvl_time_offset_sigma_s;
   j["dvl_time_offset_true_s"] = r.dvl_time_offset_true_s;
+  j["sound_speed_error_true"] = r.sound_speed_error_true;
+  j["sound_speed_error_est"] = r.sound_speed_error_est;
+  j["sound_speed_error_sigma"] = r.sound_speed_error_sigma;
   j["convergence_time_s"] = r.convergence_time_s ? nlohmann::json(*r.convergence_time_s) : nlohmann::json(nullptr);
   j["calibration_state"] = r.calibration_state;
   j["distance_m"] = r.distance_m;

@@ -4,13 +4,12 @@
 #include <cmath>
 
 #include "nav/calibration_manager.hpp"
+#include "nav/config.hpp"
 
 namespace sim {
 
-namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
-constexpr double kDeg = M_PI / 180.0;
-}  // namespace
+using nav::kDegToRad;
+using nav::kRadToDeg;
 
 nav::NavigatorConfig navigator_config(const Scenario& sc) {
   nav::NavigatorConfig c;
@@ -50,7 +49,7 @@ nav::InitialState initial_state(const Scenario& sc, const TruthState& s0) {
   const InitialErrors& e = sc.initial;
   Rng rng(stream_seed(sc.seed, "initial"));
   const double sec_lat = 1.0 / std::cos(s0.position.lat_rad);
-  const double level = e.level_sigma_deg * kDeg, heading = e.heading_sigma_deg * kDeg * sec_lat;
+  const double level = e.level_sigma_deg * kDegToRad, heading = e.heading_sigma_deg * kDegToRad * sec_lat;
   nav::InitialState init;
   init.t = nav::Time{0};
   init.sigma_position_ned_m = Vec3::Constant(std::max(e.position_sigma_m, 0.1));
@@ -70,7 +69,7 @@ nav::DvlCalibration start_calibration(const Scenario& sc) {
   nav::DvlCalibration c;
   // Known: the truth, so its sigma is small; none: the paper's "without calibration" runs keep
   // the sigma they were measured with (docs/results.md). Estimate restarts from the prior anyway.
-  c.sigma_misalignment_rad = Vec3::Constant(0.05 * kDeg);
+  c.sigma_misalignment_rad = Vec3::Constant(0.05 * kDegToRad);
   c.sigma_scale_factor = 0.0005;
   if (sc.calibration == CalibrationMode::Known) {
     c.misalignment_rad = sc.dvl.misalignment_rad;
@@ -163,10 +162,13 @@ RunResult run_simulation(const Scenario& sc, const RunOptions& opt) {
   const nav::Solution& sol = nav.solution();
   const nav::CalibrationStatus& cs = nav.calibration().status();
   r.misalignment_true_rad = sc.dvl.misalignment_rad;
-  // The DVL measures v (1 + e) / (1 + k) (sim/aiding_models.hpp): with a sound-speed error e the
-  // scale factor it has at the end is (1 + k) / (1 + e) - 1, which is what the filter tracks
-  // (the drift is folded into k, nav/config.hpp); without drift this is the configured k.
-  r.scale_factor_true = (1.0 + sc.dvl.scale_factor) / (1.0 + st.dvl_scale_error_end) - 1.0;
+  // The DVL measures v (1 + e) / (1 + k) (sim/aiding_models.hpp), as the filter models it
+  // (nav/measurement_models.cpp): k is the mounting's constant, what a calibration stores; the
+  // sound-speed error e is a state of its own, compared on its own.
+  r.scale_factor_true = sc.dvl.scale_factor;
+  r.sound_speed_error_true = st.dvl_scale_error_end;
+  r.sound_speed_error_est = sol.dvl_sound_speed_scale;
+  r.sound_speed_error_sigma = sol.sigma_dvl_sound_speed_scale;
   r.misalignment_est_rad = sol.dvl.misalignment_rad;
   r.misalignment_sigma_rad = sol.dvl.sigma_misalignment_rad;
   r.scale_factor_est = sol.dvl.scale_factor;

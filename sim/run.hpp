@@ -56,6 +56,9 @@ struct RunResult {
   double dvl_time_offset_est_s = 0.0;    ///< total DVL time offset the filter ended with
   double dvl_time_offset_sigma_s = 0.0;  ///< sigma of its estimated part (0: not estimated)
   double dvl_time_offset_true_s = 0.0;   ///< the simulated latency
+  double sound_speed_error_true = 0.0;   ///< the simulated sound-speed scale error e at the end
+  double sound_speed_error_est = 0.0;    ///< the filter's estimate of e at the end
+  double sound_speed_error_sigma = 0.0;
   std::string calibration_state;    ///< the manager's final state and reason
   double distance_m = 0.0;
   double duration_s = 0.0;

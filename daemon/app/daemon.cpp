@@ -24,6 +24,7 @@
 #include "daemon/control/control_handler.hpp"
 #include "daemon/control/control_server.hpp"
 #include "daemon/control/status_builder.hpp"
+#include "daemon/control/store_entries.hpp"
 #include "daemon/core/latency_stats.hpp"
 #include "daemon/core/nav_thread.hpp"
 #include "daemon/core/sensor_channel.hpp"
@@ -142,12 +143,13 @@ class Daemon final : public ControlHandler, public NavInputSink {
   record::Recorder recorder_;
   CalibrationHistory history_;
   std::vector<LiveSensor> sensors_;
-  std::vector<std::unique_ptr<NmeaOutput>> outputs_;
+  std::vector<std::unique_ptr<NmeaOutput>> outputs_;  // by DaemonConfig::outputs index; null: not running
   asio::signal_set signals_;
   asio::steady_timer fast_timer_, telemetry_timer_, slow_timer_, watchdog_timer_;
   asio::posix::stream_descriptor notify_sd_;  // the nav thread's eventfd (owned by NavThread)
   LatencyStats latency_;
   std::int64_t last_latency_report_ns_ = 0;
+  std::uint64_t nmea_overflows_reported_ = 0;
   notify::WatchdogPinger pinger_;
   struct Waiting {
     protocol::Request request;
@@ -265,11 +267,13 @@ void Daemon::on_pps_edge(std::size_t sensor, std::int64_t nav_ns) {
 }
 
 void Daemon::start_outputs() {
-  for (const NmeaOutputOptions& o : cfg_.outputs) {
+  outputs_.resize(cfg_.outputs.size());
+  for (std::size_t i = 0; i < cfg_.outputs.size(); ++i) {
+    const NmeaOutputOptions& o = cfg_.outputs[i];
     try {
       auto out = make_nmea_output(io_, o, log::source_logger(o.name));
       out->start();
-      outputs_.push_back(std::move(out));
+      outputs_[i] = std::move(out);
     } catch (const std::exception& e) {
       log::error("output {}: {}", o.name, e.what());
       daemon_warnings_.push_back("output " + o.name + " not running: " + e.what());
@@ -418,7 +422,8 @@ DaemonHealth Daemon::health() {
     h.sensors.push_back(std::move(sh));
   }
   utc_.fill(h.time_sync, now);
-  for (const auto& o : outputs_) h.outputs.push_back(o->health());
+  for (const auto& o : outputs_)
+    if (o) h.outputs.push_back(o->health());
   const record::RecorderStats& rs = recorder_.stats();
   h.recording.active = recorder_.recording();
   h.recording.file = rs.file;
@@ -429,6 +434,7 @@ DaemonHealth Daemon::health() {
   h.store.message = start_.message;
   h.store.accepted_unix_s = start_.stored.current.accepted_utc_ns.value_or(0) / 1'000'000'000LL;
   h.store.history = start_.stored.history.size();
+  h.store.entries = store_entries(start_.stored);
   h.warnings = daemon_warnings_;
   h.uptime_s = static_cast<double>(now - started_ns_) * 1e-9;
   h.utc_unix_ns = utc_now_ns().value_or(0);
@@ -445,14 +451,15 @@ std::string Daemon::one_line_status() const {
 }
 
 void Daemon::on_nav_output() {
-  if (nav_.poll_snapshot()) {
-    const NavSnapshot& s = nav_.snapshot();
-    const std::optional<std::int64_t> utc = utc_.utc_from_mono(s.solution.t.ns);
-    const std::int64_t now = time_.now();
-    for (auto& o : outputs_) o->on_snapshot(s, utc, now);
-    if (s.imu_t_rx_ns > 0) {
+  static_cast<void>(nav_.poll_snapshot());
+  NmeaChunk c;
+  while (nav_.pop_nmea(c)) {
+    if (c.output >= outputs_.size() || !outputs_[c.output]) continue;
+    outputs_[c.output]->send(c.view(), c.refused);
+    if (c.imu_t_rx_ns > 0 && c.length > 0) {
       // IMU bytes received -> NMEA handed to the sinks, in wall time.
-      latency_.add(time_.to_wall_duration(time_.now() - s.imu_t_rx_ns));
+      const std::int64_t now = time_.now();
+      latency_.add(time_.to_wall_duration(now - c.imu_t_rx_ns));
       if (now - last_latency_report_ns_ > static_cast<std::int64_t>(60e9 * time_.scale())) {
         const LatencySummary l = latency_.summary();
         if (last_latency_report_ns_ != 0)
@@ -510,6 +517,10 @@ void Daemon::arm_slow() {
     }
     if (recorder_.recording()) recorder_.flush();
     track_transports();
+    if (const std::uint64_t lost = nav_.nmea_overflows(); lost > nmea_overflows_reported_) {
+      log::warn("NMEA output: {} steps' sentences lost (I/O thread too slow to take them)", lost - nmea_overflows_reported_);
+      nmea_overflows_reported_ = lost;
+    }
     arm_slow();
   });
 }
@@ -538,7 +549,8 @@ void Daemon::shutdown() {
     if (ls.transport) ls.transport->stop();
     if (ls.pulses) ls.pulses->stop();
   }
-  for (auto& o : outputs_) o->stop();
+  for (auto& o : outputs_)
+    if (o) o->stop();
   control_.stop();
   fast_timer_.cancel();
   if (notify_sd_.is_open()) {
@@ -559,7 +571,8 @@ void Daemon::on_signal(int sig) {
   if (sig == SIGHUP) {
     notify::reloading();
     log::info("SIGHUP: reopening outputs{}", recorder_.recording() ? " and starting a new recording file" : "");
-    for (auto& o : outputs_) o->reopen();
+    for (auto& o : outputs_)
+      if (o) o->reopen();
     if (recorder_.recording()) {
       recorder_.close();
       start_recording();

@@ -16,7 +16,7 @@
 #include "daemon/core/nav_engine.hpp"
 #include "daemon/core/sensor_channel.hpp"
 #include "daemon/log/log.hpp"
-#include "daemon/output/nmea_composer.hpp"
+#include "daemon/output/step_outputs.hpp"
 #include "daemon/record/log_reader.hpp"
 #include "protocol/status_json.hpp"
 
@@ -24,22 +24,25 @@ namespace navd {
 
 namespace {
 
-/// Feeds the engine directly and composes the NMEA stream after every IMU step, on the
-/// recording's time base: the output depends on the data only.
+/// Feeds the engine directly and composes the NMEA stream after every IMU step as the
+/// navigation thread does (nav_thread.cpp), on the recording's time base: the same bytes give
+/// the same sentences.
 class ReplaySink final : public NavInputSink {
  public:
-  ReplaySink(NavEngine& engine, UtcClock& utc, std::optional<NmeaOutputOptions> out, std::ostream* nmea)
-      : engine_(engine), utc_(utc), nmea_(nmea) {
-    if (out && nmea) composer_.emplace(*out);
-  }
+  ReplaySink(NavEngine& engine, std::optional<NmeaOutputOptions> out, std::ostream* nmea)
+      : engine_(engine),
+        nmea_(nmea),
+        outputs_(out && nmea ? std::vector<NmeaOutputOptions>{*out} : std::vector<NmeaOutputOptions>{}) {}
   bool push_imu(const ImuInput& in) override {
     engine_.on_imu(in);
     ++imu_;
-    if (composer_) {
+    if (outputs_.size() > 0) {
       engine_.fill(snap_);
-      batch_.clear();
-      composer_->compose(snap_, utc_.utc_from_mono(snap_.solution.t.ns), in.t_rx.ns, batch_);
-      if (!batch_.text.empty()) nmea_->write(batch_.text.data(), static_cast<std::streamsize>(batch_.text.size()));
+      std::optional<std::int64_t> utc;
+      if (in.utc_unix_ns) utc = *in.utc_unix_ns + (snap_.solution.t.ns - in.sample.t.ns);
+      outputs_.compose(snap_, utc, in.t_rx.ns, [&](std::size_t, const NmeaBatch& b) {
+        nmea_->write(b.text.data(), static_cast<std::streamsize>(b.text.size()));
+      });
     }
     return true;
   }
@@ -51,11 +54,9 @@ class ReplaySink final : public NavInputSink {
 
  private:
   NavEngine& engine_;
-  UtcClock& utc_;
   std::ostream* nmea_;
-  std::optional<NmeaComposer> composer_;
+  StepOutputs outputs_;
   NavSnapshot snap_;
-  NmeaBatch batch_;
   std::uint64_t imu_ = 0;
 };
 
@@ -125,7 +126,7 @@ int run_replay(const ReplayOptions& opt) {
     if (auto c = parse_start_marker(text)) start_cal = *c;
   }
   NavEngine engine(cfg, start_cal);
-  ReplaySink sink(engine, utc, out, nmea);
+  ReplaySink sink(engine, out, nmea);
   std::vector<std::unique_ptr<SensorChannel>> channels(cfg.sensors.size());
   for (std::size_t i = 0; i < cfg.sensors.size(); ++i)
     if (cfg.sensors[i].enabled)

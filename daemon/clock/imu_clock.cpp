@@ -53,6 +53,7 @@ void ImuClock::anchor(std::int64_t k, std::int64_t s_ns) {
   window_count_ = 0;
   window_head_ = 0;
   block_has_ = false;
+  block_broken_ = false;
   status_.settled = false;
 }
 
@@ -85,8 +86,13 @@ bool ImuClock::close_block() {
     status_.mean_delay_s = mean_delay_ns_ * 1e-9;
     status_.jitter_s = std::sqrt(var_delay_ns2_) * 1e-9;
   }
-  // Even the earliest arrival of a whole block came late: the sensor's sample phase moved.
-  if (static_cast<double>(block_best_.s_ns - line_at(block_best_.k)) > phase_step_ns_) {
+  // Even the earliest arrival of a whole block came late: the sensor's sample phase moved, but
+  // only if the stream broke in it. Every frame of an unbroken stream with consecutive
+  // counters is one period after the previous on the sensor's clock, so a late block there is
+  // a stalled reader (a loaded machine), not a new phase.
+  const bool broken = block_broken_;
+  block_broken_ = false;
+  if (broken && static_cast<double>(block_best_.s_ns - line_at(block_best_.k)) > phase_step_ns_) {
     ++status_.phase_steps;
     anchor(block_best_.k, block_best_.s_ns);
     window_[0] = block_best_;
@@ -152,7 +158,11 @@ ImuTime ImuClock::emit(std::int64_t k, std::int64_t n, bool reset) {
     ++status_.clamped;
   }
   out.t = nav::Time{t};
-  out.dt_s = static_cast<double>(t - t_prev_) * 1e-9;
+  // The interval the increments span is the sensor's own: n of its periods, whatever the
+  // stamps did (a late burst, a lowered line). Only a re-anchored time base, whose counter
+  // says nothing, takes the elapsed time. Integrating over a time that is not the sensor's
+  // would add g * (error) to the vertical velocity.
+  out.dt_s = reset ? static_cast<double>(t - t_prev_) * 1e-9 : static_cast<double>(n) * period_ns_ * 1e-9;
   out.lost_before = static_cast<std::uint32_t>(std::min<std::int64_t>(n - 1, UINT32_MAX));
   out.gap = n > 1 || out.dt_s > options_.imu_gap_factor * nominal_period_ns_ * 1e-9;
   out.reset = reset;
@@ -201,6 +211,7 @@ ImuTime ImuClock::update(std::int64_t s, std::uint8_t seq, std::uint32_t lost_be
 
   // Counter step (1..128), then the wraps the stamps say were missed (m >= 0, nearest).
   std::int64_t n = ((seq - seq_prev_ - 1) & 0x7F) + 1;
+  const bool unbroken = contiguous && n == 1;
   if (static_cast<std::int64_t>(lost_before) + 1 != n) ++status_.parser_count_mismatches;
   seq_prev_ = seq;
   if (bad_stamp) s = line_at(k_prev_ + n);  // trust the counter alone for this one
@@ -237,6 +248,7 @@ ImuTime ImuClock::update(std::int64_t s, std::uint8_t seq, std::uint32_t lost_be
     stepped = close_block();
     r = static_cast<double>(s - line_at(k));
   }
+  if (!unbroken) block_broken_ = true;
   if (r < 0.0) {  // earlier than the line: the line was late, lower it here
     k_a_ = k;
     t_a_ = s;

@@ -23,8 +23,14 @@
 // than imu_max_stamp_delay_s) is a counter reset / broken time base: the line is re-anchored
 // on the new stamps, keeping the period, and the sample is flagged `reset`.
 //
-// Guarantee: t is strictly increasing and every dt is at least half the nominal period per
-// sample advanced. When a re-anchor puts the line before the previous output (stamps went
+// A whole block arriving late re-anchors the line (a phase step) only when the stream broke in
+// that block; in an unbroken stream with consecutive counters the sensor's clock cannot have
+// moved, so late blocks are a stalled reader and the line stays.
+//
+// dt (the interval the sample's increments span) is the sensor's: the counter step times the
+// fitted period, independent of how the stamps arrived; only after a re-anchor is it the
+// elapsed time. Guarantee: t is strictly increasing and advances at least half the nominal
+// period per sample. When a re-anchor puts the line before the previous output (stamps went
 // backwards, or the first frames of a batch came in late), the times advance by half a period
 // per sample (`clamped`) until they meet the line again.
 //
@@ -41,7 +47,7 @@ namespace navd {
 
 struct ImuTime {
   nav::Time t;                    ///< sample time of validity, CLOCK_MONOTONIC
-  double dt_s = 0.0;              ///< since the previous sample (first sample: nominal period)
+  double dt_s = 0.0;              ///< interval the increments span: n sensor periods (elapsed time after a re-anchor; first sample: nominal period)
   std::uint32_t lost_before = 0;  ///< samples missing before this one (from counter + stamps)
   bool gap = false;               ///< samples were lost, or dt > imu_gap_factor * period
   bool reset = false;             ///< the time base was re-anchored at this sample
@@ -129,6 +135,7 @@ class ImuClock {
   // Current block: its start index, its earliest point (least residual) and delay stats.
   std::int64_t block_start_k_ = 0;
   bool block_has_ = false;
+  bool block_broken_ = false;  // a frame of the open block was not contiguous-and-consecutive
   Stamp block_best_;
   double block_best_r_ = 0.0;
   double block_sum_r_ = 0.0, block_sum_r2_ = 0.0;

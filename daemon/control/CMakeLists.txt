@@ -9,8 +9,9 @@ add_library(navd_control STATIC
   utc_text.cpp
   warnings.cpp
   status_builder.cpp
-  calibration_history.cpp)
+  calibration_history.cpp
+  store_entries.cpp)
 target_include_directories(navd_control PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(navd_control
-  PUBLIC navd_protocol navd_core navd_config nav Boost::headers
+  PUBLIC navd_protocol navd_core navd_config navd_record nav Boost::headers
   PRIVATE fmt::fmt navd_warnings)

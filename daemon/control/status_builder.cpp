@@ -73,7 +73,38 @@ protocol::SensorStatus sensor(const SensorHealth& h) {
   s.reopens = h.reopens;
   s.rejects = h.rejects;
   s.queue_overflows = h.queue_overflows;
+  if (h.kind == SensorKind::dvl) {
+    s.altitude_m = h.altitude_m >= 0.0 && std::isfinite(h.altitude_m) ? h.altitude_m : -1.0;
+    s.bottom_lock = h.bottom_lock;
+  }
   return s;
+}
+
+protocol::StoreEntry store_entry(const StoreEntryHealth& e) {
+  protocol::StoreEntry out;
+  if (e.accepted_utc_ns) {
+    out.accepted_utc = iso8601_utc(*e.accepted_utc_ns);
+    out.accepted_unix_s = *e.accepted_utc_ns / 1'000'000'000LL;
+  }
+  out.source = e.source;
+  out.parameters = e.accepted_parameters;
+  out.calibration = calibration_values(e.calibration);
+  out.sigma = calibration_sigmas(e.calibration);
+  out.has_window = e.has_window;
+  if (e.has_window && e.window_utc) {
+    out.window_start_utc = iso8601_utc(e.window_start_ns);
+    out.window_end_utc = iso8601_utc(e.window_end_ns);
+  } else if (e.has_window) {
+    out.window_start_t_s = static_cast<double>(e.window_start_ns) * 1e-9;
+    out.window_end_t_s = static_cast<double>(e.window_end_ns) * 1e-9;
+  }
+  out.has_manoeuvre = e.has_manoeuvre;
+  if (e.has_manoeuvre) {
+    out.distance_m = e.distance_m;
+    out.duration_s = e.duration_s;
+    out.loops = e.loops;
+  }
+  return out;
 }
 
 protocol::AidingStatus aiding(const NavSnapshot& snap, std::size_t k) {
@@ -179,7 +210,8 @@ protocol::CalibrationInfo build_calibration(const nav::CalibrationStatus& cal, c
              cal.params[3].sigma};
   c.stored = calibration_values(cal.stored);
   c.stored_sigma = calibration_sigmas(cal.stored);
-  c.store = {store.loaded, store.message, store.accepted_unix_s, static_cast<std::uint64_t>(store.history)};
+  c.store = {store.loaded, store.message, store.accepted_unix_s, static_cast<std::uint64_t>(store.history), {}};
+  for (const StoreEntryHealth& e : store.entries) c.store.entries.push_back(store_entry(e));
   return c;
 }
 

@@ -2,7 +2,9 @@
 // outputs, recording, persistence. Filled on the I/O thread; turned into telemetry by
 // daemon/control/status_builder.
 #pragma once
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -27,6 +29,10 @@ struct SensorHealth {
   std::uint64_t reopens = 0;
   std::vector<std::pair<std::string, std::uint64_t>> rejects;  ///< reason name -> count (non-zero only)
   std::uint64_t queue_overflows = 0;
+  /// DVL only: the last velocity report's altitude above the bottom (-1: not reported) and
+  /// whether it claimed bottom lock (velocity valid and altitude at least min_altitude_m).
+  double altitude_m = -1.0;
+  bool bottom_lock = false;
 };
 
 enum class SyncState : std::uint8_t { none, gnss, pps_gnss };
@@ -67,11 +73,25 @@ struct RecordingHealth {
   std::uint64_t bytes = 0, records = 0, dropped = 0;
 };
 
+/// One calibration of the store's history (daemon/record/calibration_store.hpp), radians inside.
+struct StoreEntryHealth {
+  nav::DvlCalibration calibration;
+  std::optional<std::int64_t> accepted_utc_ns;   ///< absent: UTC unknown when accepted
+  std::array<bool, 4> accepted_parameters{true, true, true, true};  ///< alpha, beta, gamma, k
+  std::string source;                            ///< accept | set
+  bool has_window = false;
+  bool window_utc = false;                       ///< the window in UTC ns, else monotonic ns
+  std::int64_t window_start_ns = 0, window_end_ns = 0;
+  bool has_manoeuvre = false;
+  double distance_m = 0.0, duration_s = 0.0, loops = 0.0;
+};
+
 struct StoreHealth {
   bool loaded = false;          ///< a stored calibration was read
   std::string message;          ///< why not, or where from
   std::int64_t accepted_unix_s = 0;  ///< when the current one was accepted (0: never)
   std::size_t history = 0;
+  std::vector<StoreEntryHealth> entries;  ///< the newest of the history, oldest first
 };
 
 struct DaemonHealth {

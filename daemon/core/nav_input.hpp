@@ -3,6 +3,7 @@
 // tagged with the sensor it came from (index into DaemonConfig::sensors).
 #pragma once
 #include <cstdint>
+#include <optional>
 #include <variant>
 
 #include "nav/measurements.hpp"
@@ -16,6 +17,10 @@ struct ImuInput {
   nav::Time t_rx;  ///< receive stamp of the chunk that completed the sample (nav time base)
   nav::ImuSample sample;
   std::uint32_t lost_before = 0;  ///< samples the clock model found missing before this one
+  /// UTC of the sample's time as the I/O thread's clock model knew it when the sample was
+  /// complete (absent while UTC is unknown): the time the NMEA of this step carries, the same
+  /// in a replay of the same bytes.
+  std::optional<std::int64_t> utc_unix_ns;
 };
 
 using AidingPayload = std::variant<nav::GnssPosition, nav::GnssVelocity, nav::GnssHeading, nav::DvlVelocity, nav::Depth>;

@@ -18,6 +18,10 @@ NavThread::NavThread(const DaemonConfig& cfg, const nav::DvlCalibration& stored,
       aiding_(cfg.aiding_queue_capacity),
       commands_(64),
       replies_(64),
+      outputs_(cfg.outputs),
+      // 1024 chunks: at a 10 Hz output rate the I/O thread may stall 100 s (10 s at 10x)
+      // before a sentence is lost.
+      nmea_(cfg.outputs.empty() ? 2 : 1024),
       notify_fd_(eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC)) {}
 
 NavThread::~NavThread() {
@@ -87,6 +91,25 @@ void NavThread::publish(double step_max_us) {
   if (notify_fd_ >= 0) static_cast<void>(write(notify_fd_, &one, sizeof one));  // never blocks: EFD_NONBLOCK
 }
 
+void NavThread::compose_outputs(const ImuInput& imu) {
+  if (outputs_.size() == 0) return;
+  engine_.fill(step_snapshot_);
+  std::optional<std::int64_t> utc;
+  if (imu.utc_unix_ns) utc = *imu.utc_unix_ns + (step_snapshot_.solution.t.ns - imu.sample.t.ns);
+  bool any = false;
+  outputs_.compose(step_snapshot_, utc, imu.t_rx.ns, [&](std::size_t i, const NmeaBatch& b) {
+    split_into_chunks(b.text, static_cast<std::uint16_t>(i), static_cast<std::uint32_t>(b.refused), imu.t_rx.ns,
+                      [&](const NmeaChunk& c) {
+                        if (!nmea_.try_push(c)) nmea_overflows_.fetch_add(1, std::memory_order_relaxed);
+                      });
+    any = true;
+  });
+  if (any) {
+    const std::uint64_t one = 1;
+    if (notify_fd_ >= 0) static_cast<void>(write(notify_fd_, &one, sizeof one));  // never blocks: EFD_NONBLOCK
+  }
+}
+
 void NavThread::run() {
   setup_realtime();
   using clock = std::chrono::steady_clock;
@@ -109,6 +132,7 @@ void NavThread::run() {
       engine_.on_imu(imu);
       const double us = std::chrono::duration<double, std::micro>(clock::now() - t0).count();
       if (us > step_max_us) step_max_us = us;
+      compose_outputs(imu);
       changed = true;
     }
     for (EngineReply& r : engine_.replies())

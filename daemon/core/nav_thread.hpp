@@ -1,5 +1,7 @@
 // The navigation thread: owns the NavEngine, fed by bounded SPSC queues from the I/O thread,
-// publishes a NavSnapshot through a triple buffer. It never blocks on I/O and the I/O thread
+// publishes a NavSnapshot through a triple buffer and, after every step, the NMEA text that
+// step is due to send (composed here so that it depends on the data only; the I/O thread hands
+// it to the sinks). It never blocks on I/O and the I/O thread
 // never blocks on it: a full queue refuses the value (counted), the snapshot is lock-free.
 // Optionally SCHED_FIFO at a configured priority (a warning, and normal scheduling, when the
 // privilege is missing).
@@ -14,8 +16,10 @@
 
 #include "daemon/core/engine_command.hpp"
 #include "daemon/core/nav_engine.hpp"
+#include "daemon/core/nmea_chunk.hpp"
 #include "daemon/core/spsc_queue.hpp"
 #include "daemon/core/triple_buffer.hpp"
+#include "daemon/output/step_outputs.hpp"
 
 namespace navd {
 
@@ -41,6 +45,10 @@ class NavThread {
   bool poll_snapshot() { return snapshots_.update(); }
   const NavSnapshot& snapshot() const { return snapshots_.front(); }
   bool pop_reply(EngineReply& out) { return replies_.try_pop(out); }
+  /// The NMEA composed by the steps since the last call, oldest first.
+  bool pop_nmea(NmeaChunk& out) { return nmea_.try_pop(out); }
+  /// Chunks lost because the I/O thread did not take them in time.
+  std::uint64_t nmea_overflows() const { return nmea_overflows_.load(std::memory_order_relaxed); }
 
   /// Readable (eventfd) whenever a snapshot or a reply was published: the I/O thread waits on it
   /// with Asio instead of polling, so an output leaves right after the step that made it.
@@ -57,6 +65,7 @@ class NavThread {
   void run();
   void setup_realtime();
   void publish(double step_max_us);
+  void compose_outputs(const ImuInput& imu);
 
   DaemonConfig cfg_;
   NavEngine engine_;
@@ -65,11 +74,14 @@ class NavThread {
   SpscQueue<AidingInput> aiding_;
   SpscQueue<EngineCommand> commands_;
   SpscQueue<EngineReply> replies_;
+  StepOutputs outputs_;
+  SpscQueue<NmeaChunk> nmea_;
+  NavSnapshot step_snapshot_;  // what the composers see after each step
   TripleBuffer<NavSnapshot> snapshots_;
   std::binary_semaphore wake_{0};
   std::atomic<bool> running_{false};
   std::atomic<std::uint64_t> heartbeat_{0};
-  std::atomic<std::uint64_t> imu_overflows_{0}, aiding_overflows_{0}, reply_overflows_{0};
+  std::atomic<std::uint64_t> imu_overflows_{0}, aiding_overflows_{0}, reply_overflows_{0}, nmea_overflows_{0};
   std::uint64_t seq_ = 0;
   int notify_fd_ = -1;
   std::thread thread_;

@@ -6,7 +6,7 @@ namespace navd {
 
 SensorChannel::SensorChannel(SensorIndex index, const SensorOptions& sensor, const DaemonConfig& cfg, UtcClock& utc,
                              NavInputSink& sink)
-    : index_(index), sensor_(sensor), sink_(sink) {
+    : index_(index), sensor_(sensor), utc_(utc), sink_(sink) {
   decoder_ = make_decoder(*this, sensor_, cfg, utc);
 }
 
@@ -28,10 +28,13 @@ void SensorChannel::on_stream_break() {
 }
 
 void SensorChannel::emit_imu(const ImuInput& in) {
-  if (!sink_.push_imu(in)) ++overflows_;
+  ImuInput with_utc = in;
+  with_utc.utc_unix_ns = utc_.utc_from_mono(in.sample.t.ns);
+  if (!sink_.push_imu(with_utc)) ++overflows_;
 }
 
 void SensorChannel::emit_aiding(const AidingInput& in) {
+  if (const auto* d = std::get_if<nav::DvlVelocity>(&in.m)) dvl_report_ = {d->altitude_m, d->valid};
   if (!sink_.push_aiding(in)) ++overflows_;
 }
 
@@ -55,6 +58,8 @@ void SensorChannel::fill(SensorHealth& h, std::int64_t now_ns) {
   h.bytes = bytes_;
   h.reopens = reopens_;
   h.queue_overflows = overflows_;
+  h.altitude_m = dvl_report_.altitude_m;
+  h.bottom_lock = dvl_report_.bottom_lock;
   h.rejects.clear();
   if (decoder_)
     decoder_->counters().for_each([&](std::string_view name, std::uint64_t n) {

@@ -58,6 +58,7 @@ class SensorChannel {
  private:
   SensorIndex index_;
   SensorOptions sensor_;
+  const UtcClock& utc_;
   NavInputSink& sink_;
   std::unique_ptr<Decoder> decoder_;
   TransportState state_ = TransportState::closed;
@@ -69,6 +70,10 @@ class SensorChannel {
   std::uint64_t messages_at_rate_ = 0;
   std::int64_t rate_since_ns_ = 0;
   double rate_hz_ = 0.0;
+  struct DvlReport {
+    double altitude_m = -1.0;
+    bool bottom_lock = false;
+  } dvl_report_;  ///< the last DVL velocity's altitude and validity, for the health
 };
 
 }  // namespace navd

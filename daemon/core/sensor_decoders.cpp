@@ -77,7 +77,7 @@ class KvhDecoder final : public SensorChannel::Decoder {
       ch_.count_reject(r.reject);
       return;
     }
-    ch_.emit_imu(ImuInput{ch_.index(), nav::Time{s.t_rx_ns}, *r.value, t.lost_before});
+    ch_.emit_imu(ImuInput{ch_.index(), nav::Time{s.t_rx_ns}, *r.value, t.lost_before, std::nullopt});  // UTC: the channel adds it
   }
 
   SensorChannel& ch_;

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "protocol/parameters.hpp"
+
 namespace navd::navctl {
 
 namespace {
@@ -46,10 +48,20 @@ std::string status_summary(const protocol::Status& s) {
   }
   out += fmt::format("  stored misalignment {} {} {} deg, scale factor {}\n", num(c.stored.misalignment_deg[0], 3),
                      num(c.stored.misalignment_deg[1], 3), num(c.stored.misalignment_deg[2], 3), num(c.stored.scale_factor, 5));
+  if (!c.store.entries.empty()) {
+    const protocol::StoreEntry& e = c.store.entries.back();
+    std::string taken;
+    for (std::size_t i = 0; i < 4; ++i)
+      if (e.parameters[i]) taken += (taken.empty() ? "" : ",") + std::string(protocol::kParameterNames[i]);
+    out += fmt::format("  last {} {} {} ({} in history)\n", e.source, taken, e.accepted_utc.value_or("(UTC unknown)"), c.store.history);
+  }
   out += "sensors\n";
   for (const protocol::SensorStatus& sen : s.sensors)
-    out += fmt::format("  {:<12} {:<5} {:<13} {:<12} {:>7} Hz  age {}{}\n", sen.name, sen.kind, sen.protocol, sen.state,
-                       num(sen.rate_hz, 1), num(sen.age_s, 1, " s"), sen.stale ? "  STALE" : "");
+    out += fmt::format("  {:<12} {:<5} {:<13} {:<12} {:>7} Hz  age {}{}{}\n", sen.name, sen.kind, sen.protocol, sen.state,
+                       num(sen.rate_hz, 1), num(sen.age_s, 1, " s"),
+                       sen.altitude_m >= 0.0 ? fmt::format("  altitude {} m{}", num(sen.altitude_m, 1), sen.bottom_lock ? "" : " NO LOCK")
+                                             : std::string(),
+                       sen.stale ? "  STALE" : "");
   out += fmt::format("time sync   {}\n", s.time_sync.state);
   for (const protocol::OutputStatus& o : s.outputs)
     out += fmt::format("output      {} {} {} clients, {} sentences\n", o.name, o.endpoint, o.clients, o.sentences);

@@ -6,8 +6,8 @@
 
 namespace navd {
 
-NmeaOutput::NmeaOutput(std::string name, NmeaComposer composer, std::shared_ptr<NmeaSink> sink)
-    : name_(std::move(name)), composer_(std::move(composer)), sink_(std::move(sink)) {}
+NmeaOutput::NmeaOutput(std::string name, std::shared_ptr<NmeaSink> sink)
+    : name_(std::move(name)), sink_(std::move(sink)) {}
 
 NmeaOutput::~NmeaOutput() { sink_->stop(); }
 
@@ -15,11 +15,9 @@ void NmeaOutput::start() { sink_->start(); }
 void NmeaOutput::stop() { sink_->stop(); }
 void NmeaOutput::reopen() { sink_->reopen(); }
 
-void NmeaOutput::on_snapshot(const NavSnapshot& snap, std::optional<std::int64_t> utc_unix_ns, std::int64_t now_ns) {
-  batch_.clear();
-  composer_.compose(snap, utc_unix_ns, now_ns, batch_);
-  refused_ += batch_.refused;
-  if (!batch_.text.empty()) sink_->send(batch_.text);
+void NmeaOutput::send(std::string_view sentences, std::uint64_t refused) {
+  refused_ += refused;
+  if (!sentences.empty()) sink_->send(sentences);
 }
 
 OutputHealth NmeaOutput::health() const {
@@ -32,7 +30,7 @@ OutputHealth NmeaOutput::health() const {
 
 std::unique_ptr<NmeaOutput> make_nmea_output(boost::asio::io_context& io, const NmeaOutputOptions& opt,
                                              drivers::LogFn log) {
-  NmeaComposer composer(opt);
+  static_cast<void>(NmeaComposer(opt));  // the options' check
   const std::string name = opt.name.empty() ? "nmea" : opt.name;
   std::shared_ptr<NmeaSink> sink;
   switch (opt.sink) {
@@ -53,7 +51,7 @@ std::unique_ptr<NmeaOutput> make_nmea_output(boost::asio::io_context& io, const 
       break;
     }
   }
-  return std::make_unique<NmeaOutput>(name, std::move(composer), std::move(sink));
+  return std::make_unique<NmeaOutput>(name, std::move(sink));
 }
 
 }  // namespace navd

@@ -1,7 +1,6 @@
-// One configured NMEA output: the composer (which sentences, when, at which reference point)
-// and the sink it writes to. Lives on the I/O thread; the lead calls on_snapshot() at the
-// snapshot rate (at least the highest sentence rate, e.g. 10 Hz or every navigation step).
-// Destroy it before its io_context (the sink's sockets belong to that context).
+// One configured NMEA output on the I/O thread: the sink the sentences composed after each
+// navigation step (step_outputs.hpp) are handed to, and the output's health. Destroy it
+// before its io_context (the sink's sockets belong to that context).
 #pragma once
 
 #include <cstdint>
@@ -12,7 +11,8 @@
 
 #include "daemon/config/options.hpp"
 #include "daemon/core/health.hpp"
-#include "daemon/core/snapshot.hpp"
+#include <string_view>
+
 #include "daemon/output/nmea_composer.hpp"
 #include "daemon/output/nmea_sink.hpp"
 #include "drivers/transport/transport.hpp"
@@ -21,7 +21,7 @@ namespace navd {
 
 class NmeaOutput {
  public:
-  NmeaOutput(std::string name, NmeaComposer composer, std::shared_ptr<NmeaSink> sink);
+  NmeaOutput(std::string name, std::shared_ptr<NmeaSink> sink);
   NmeaOutput(const NmeaOutput&) = delete;
   NmeaOutput& operator=(const NmeaOutput&) = delete;
   ~NmeaOutput();  ///< stops the sink
@@ -30,22 +30,22 @@ class NmeaOutput {
   void stop();
   void reopen();  ///< SIGHUP
 
-  /// Composes the sentences due and hands them to the sink in one call.
-  void on_snapshot(const NavSnapshot& snap, std::optional<std::int64_t> utc_unix_ns, std::int64_t now_ns);
+  /// Hands one step's sentences to the sink in one call; `refused` counts the sentences the
+  /// encoder refused at that step.
+  void send(std::string_view sentences, std::uint64_t refused);
 
   OutputHealth health() const;
   NmeaSink& sink() { return *sink_; }
 
  private:
   std::string name_;
-  NmeaComposer composer_;
   std::shared_ptr<NmeaSink> sink_;
-  NmeaBatch batch_;
   std::uint64_t refused_ = 0;
 };
 
-/// The sink named by opt.sink (udp, tcp_server, serial), with the composer for opt.
-/// Throws std::invalid_argument on options the composer refuses (configuration time only).
+/// The sink named by opt.sink (udp, tcp_server, serial).
+/// Throws std::invalid_argument on options the composer refuses (configuration time only), so
+/// an output that could never send anything is reported instead of started.
 std::unique_ptr<NmeaOutput> make_nmea_output(boost::asio::io_context& io, const NmeaOutputOptions& opt,
                                              drivers::LogFn log);
 

@@ -1,6 +1,6 @@
 // NMEA to a serial port (8N1, no flow control), written with async_write. An open or write
 // error (a USB adapter unplugged) closes the port and reopens it by path with exponential
-// back-off (drivers/transport/backoff.hpp); output produced while it is closed is dropped and
+// back-off (drivers/transport/serial_port_opener.hpp, shared with the serial input); output produced while it is closed is dropped and
 // counted, never queued up to be sent late. A port slower than the output (4800 baud and a
 // full sentence set) cannot fall more than max_backlog_bytes behind: beyond that the new
 // sentences are dropped and counted (stale NMEA is worse than missing NMEA).
@@ -10,12 +10,11 @@
 #include <string>
 
 #include <boost/asio/io_context.hpp>
-#include <boost/asio/serial_port.hpp>
-#include <boost/asio/steady_timer.hpp>
 
 #include "daemon/output/nmea_sink.hpp"
 #include "drivers/transport/backoff.hpp"
 #include "drivers/transport/rate_limited_log.hpp"
+#include "drivers/transport/serial_port_opener.hpp"
 
 namespace navd {
 
@@ -35,7 +34,7 @@ class SerialSink final : public NmeaSink, public std::enable_shared_from_this<Se
   void send(std::string_view sentences) override;
   void reopen() override;
   void fill(OutputHealth& h) const override;
-  bool is_open() const { return port_.is_open(); }
+  bool is_open() const { return serial_.is_open(); }
 
  private:
   void open();
@@ -44,9 +43,7 @@ class SerialSink final : public NmeaSink, public std::enable_shared_from_this<Se
 
   SerialSinkOptions opt_;
   drivers::RateLimitedLog log_;
-  drivers::Backoff backoff_;
-  boost::asio::serial_port port_;
-  boost::asio::steady_timer timer_;
+  drivers::SerialPortOpener serial_;
   std::string pending_, inflight_;
   bool writing_ = false;
   bool running_ = false;

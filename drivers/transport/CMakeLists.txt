@@ -3,6 +3,7 @@ find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)
 add_library(drivers_transport STATIC
   rate_limited_log.cpp
+  serial_port_opener.cpp
   serial_transport.cpp
   tcp_client_transport.cpp
   udp_receiver_transport.cpp)

@@ -1,17 +1,17 @@
 // Serial port reader (8N1, no flow control) that survives the device going
 // away: on open failure or read error (a USB adapter unplugged gives EIO/EOF)
-// the port is closed and reopened by path with exponential back-off.
+// the port is closed and reopened by path with exponential back-off
+// (drivers/transport/serial_port_opener.hpp).
 #pragma once
 #include <array>
 #include <memory>
 #include <string>
 
 #include <boost/asio/io_context.hpp>
-#include <boost/asio/serial_port.hpp>
-#include <boost/asio/steady_timer.hpp>
 
 #include "drivers/transport/backoff.hpp"
 #include "drivers/transport/rate_limited_log.hpp"
+#include "drivers/transport/serial_port_opener.hpp"
 #include "drivers/transport/transport.hpp"
 
 namespace drivers {
@@ -30,20 +30,17 @@ class SerialTransport final : public Transport, public std::enable_shared_from_t
   void stop() override;
   std::string_view name() const override { return opt_.name; }
   const TransportStats& stats() const override { return stats_; }
-  bool is_open() const { return port_.is_open(); }
+  bool is_open() const { return serial_.is_open(); }
 
  private:
   void open();
   void read();
   void fail(const std::string& what, const boost::system::error_code& ec);
-  void schedule_reopen();
 
   SerialOptions opt_;
   TransportHooks hooks_;
   RateLimitedLog log_;
-  Backoff backoff_;
-  boost::asio::serial_port port_;
-  boost::asio::steady_timer timer_;
+  SerialPortOpener serial_;
   std::array<std::uint8_t, 4096> buf_{};
   TransportStats stats_;
   bool running_ = false;

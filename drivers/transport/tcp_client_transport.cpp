@@ -113,7 +113,7 @@ void TcpClientTransport::fail(const std::string& what, const error_code& ec) {
   error_code ignored;
   socket_.close(ignored);
   if (!running_) return;
-  transport_detail::after_backoff(timer_, backoff_, [this, self = shared_from_this()] {
+  after_backoff(timer_, backoff_, [this, self = shared_from_this()] {
     if (running_) connect();
   });
 }

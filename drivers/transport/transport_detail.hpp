@@ -7,10 +7,8 @@
 #include <string>
 #include <utility>
 
-#include <boost/asio/error.hpp>
-#include <boost/asio/steady_timer.hpp>
+#include <boost/system/error_code.hpp>
 
-#include "drivers/transport/backoff.hpp"
 #include "drivers/transport/rate_limited_log.hpp"
 #include "drivers/transport/transport.hpp"
 
@@ -29,16 +27,6 @@ inline void log_failure(TransportStats& stats, RateLimitedLog& log, const std::s
                         const std::string& what, const boost::system::error_code& ec) {
   ++stats.failures;
   log(name + ": " + what + ": " + ec.message());
-}
-
-/// Waits the next back-off delay, then calls then() unless the wait was
-/// cancelled (stop()). then() checks running_ itself.
-template <class F>
-void after_backoff(boost::asio::steady_timer& timer, Backoff& backoff, F then) {
-  timer.expires_after(backoff.next());
-  timer.async_wait([then = std::move(then)](const boost::system::error_code& ec) mutable {
-    if (ec != boost::asio::error::operation_aborted) then();
-  });
 }
 
 }  // namespace drivers::transport_detail

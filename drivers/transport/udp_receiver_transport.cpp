@@ -60,7 +60,7 @@ void UdpReceiverTransport::receive() {
     if (ec == asio::error::operation_aborted || !running_) return;
     if (ec) {  // transient on UDP: log, wait (no busy loop on a persistent error), re-arm
       transport_detail::log_failure(stats_, log_, opt_.name, "receive", ec);
-      transport_detail::after_backoff(timer_, backoff_, [this, self] {
+      after_backoff(timer_, backoff_, [this, self] {
         if (running_) receive();
       });
       return;
@@ -76,7 +76,7 @@ void UdpReceiverTransport::retry(const std::string& what, const error_code& ec) 
   error_code ignored;
   socket_.close(ignored);
   if (!running_) return;
-  transport_detail::after_backoff(timer_, backoff_, [this, self = shared_from_this()] {
+  after_backoff(timer_, backoff_, [this, self = shared_from_this()] {
     if (running_) open();
   });
 }

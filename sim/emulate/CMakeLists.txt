@@ -9,6 +9,7 @@ add_library(sim_emulate STATIC
   pps_sender.cpp
   navd_config_writer.cpp
   truth_files.cpp
+  control_command.cpp
   control_fifo.cpp
   emulator.cpp
   emulate_command.cpp

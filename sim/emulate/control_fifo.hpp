@@ -2,6 +2,11 @@
 // emulator, one command a line, e.g. `echo "garbage imu 500" > DIR/control`:
 //   garbage imu|gnss|depth N   N bytes of binary noise into that serial stream, between messages
 //   garbage dvl N              N lines of broken JSON to every DVL TCP client
+//   close imu|gnss|depth S     the pty hangs up for S seconds and comes back at the same link
+//   close dvl S                the DVL TCP server is down for S seconds (listener and clients
+//                              closed), then listens again on the same port
+//   lock-loss dvl S            DVL bottom lock lost for S seconds (velocity_valid false)
+// S is simulated seconds (S / --speed wall). The grammar and limits: control_command.hpp.
 // Unknown or malformed lines are reported on stderr and ignored. The emulator keeps a write end
 // open itself, so writers coming and going never make the pipe read end-of-file.
 #pragma once

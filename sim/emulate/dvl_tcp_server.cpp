@@ -12,9 +12,18 @@
 
 namespace sim::emulate {
 
-DvlTcpServer::DvlTcpServer(std::uint16_t port) {
+DvlTcpServer::DvlTcpServer(std::uint16_t port) : port_(port) {
+  if (const std::string why = listen_on(port_); !why.empty())
+    throw std::runtime_error("navsim emulate: cannot serve the DVL on 127.0.0.1:" + std::to_string(port) + ": " + why +
+                             " (--dvl-port 0 picks a free port)");
+}
+
+DvlTcpServer::~DvlTcpServer() { stop(); }
+
+std::string DvlTcpServer::listen_on(std::uint16_t port) {
   listen_fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
-  if (listen_fd_ < 0) throw std::runtime_error(std::string("navsim emulate: DVL socket: ") + std::strerror(errno));
+  if (listen_fd_ < 0) return std::strerror(errno);
+  // SO_REUSEADDR: the connections closed by stop() sit in TIME_WAIT on this port.
   const int one = 1;
   ::setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
   sockaddr_in a{};
@@ -24,17 +33,27 @@ DvlTcpServer::DvlTcpServer(std::uint16_t port) {
   if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 || ::listen(listen_fd_, 8) != 0) {
     const std::string why = std::strerror(errno);
     ::close(listen_fd_);
-    throw std::runtime_error("navsim emulate: cannot serve the DVL on 127.0.0.1:" + std::to_string(port) + ": " + why +
-                             " (--dvl-port 0 picks a free port)");
+    listen_fd_ = -1;
+    return why;
   }
   socklen_t len = sizeof a;
   ::getsockname(listen_fd_, reinterpret_cast<sockaddr*>(&a), &len);
   port_ = ntohs(a.sin_port);
+  return {};
 }
 
-DvlTcpServer::~DvlTcpServer() {
+void DvlTcpServer::stop() {
   for (Client& c : clients_) ::close(c.fd);
+  clients_.clear();
   if (listen_fd_ >= 0) ::close(listen_fd_);
+  listen_fd_ = -1;
+}
+
+std::string DvlTcpServer::restart() {
+  if (listening()) return {};
+  std::string why = listen_on(port_);
+  if (why.empty()) ++restarts_;
+  return why;
 }
 
 void DvlTcpServer::drop(std::size_t i) {
@@ -57,7 +76,7 @@ bool DvlTcpServer::flush(Client& c) {
 }
 
 void DvlTcpServer::service() {
-  for (;;) {
+  while (listening()) {
     const int fd = ::accept4(listen_fd_, nullptr, nullptr, SOCK_NONBLOCK | SOCK_CLOEXEC);
     if (fd < 0) break;
     if (clients_.size() >= kMaxClients) {

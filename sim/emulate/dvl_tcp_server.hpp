@@ -3,6 +3,8 @@
 // every connected client. Non-blocking throughout: a client that falls more than
 // kMaxBacklogBytes behind or whose connection fails is dropped; new connections are accepted
 // at any time (reconnects, several clients). Commands clients send are read and ignored.
+// stop() is the DVL switched off (listening socket and every client closed); restart() listens
+// again on the same port.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -24,6 +26,13 @@ class DvlTcpServer {
   DvlTcpServer& operator=(const DvlTcpServer&) = delete;
 
   std::uint16_t port() const { return port_; }
+  /// Closes the listening socket and every client; broadcasts go nowhere until restart().
+  void stop();
+  /// Listens again on port() after stop(); "" on success, else why not (the port was taken
+  /// meanwhile): the server stays stopped and restart() may be tried again.
+  std::string restart();
+  bool listening() const { return listen_fd_ >= 0; }
+  std::uint64_t restarts() const { return restarts_; }
   /// Accepts pending connections, reads (and discards) client input, notices closed clients.
   void service();
   void broadcast(std::string_view line);
@@ -39,11 +48,12 @@ class DvlTcpServer {
   };
   /// Sends what it can of the backlog; false when the client must be dropped.
   static bool flush(Client& c);
+  std::string listen_on(std::uint16_t port);  ///< "" or strerror
   void drop(std::size_t i);
   int listen_fd_ = -1;
   std::uint16_t port_ = 0;
   std::vector<Client> clients_;
-  std::uint64_t accepted_ = 0, dropped_ = 0;
+  std::uint64_t accepted_ = 0, dropped_ = 0, restarts_ = 0;
 };
 
 }  // namespace sim::emulate

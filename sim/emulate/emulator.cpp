@@ -5,6 +5,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <array>
 #include <atomic>
 #include <cerrno>
 #include <cstdio>
@@ -12,7 +13,9 @@
 #include <filesystem>
 #include <stdexcept>
 #include <string>
+#include <variant>
 
+#include "sim/emulate/control_command.hpp"
 #include "sim/emulate/control_fifo.hpp"
 #include "sim/emulate/dvl_tcp_server.hpp"
 #include "sim/emulate/moored_truth.hpp"
@@ -152,6 +155,8 @@ int run_emulator(const EmulateOptions& opt) {
   std::int64_t next_service = start_ns, next_flush = start_ns + kFlushEveryNs,
                next_progress = start_ns + kProgressEveryNs;
   std::int64_t prev_ping_ns = -1;
+  std::int64_t lock_lost_from_ns = -1, lock_lost_until_ns = -1;  // control: DVL bottom lock lost
+  unsigned dvl_restart_failures = 0;
   const double dvl_period_ms = sc.dvl.rate_hz > 0.0 ? 1000.0 / sc.dvl.rate_hz : 0.0;
 
   auto emit = [&](const Transmission& e) {
@@ -168,7 +173,12 @@ int run_emulator(const EmulateOptions& opt) {
         const std::int64_t ping = play.dvl_ping_ns[i];
         const double since_ms = prev_ping_ns < 0 ? dvl_period_ms : static_cast<double>(ping - prev_ping_ns) * 1e-6;
         prev_ping_ns = ping;
-        dvl.broadcast(dvl_report(st.dvl[i], sc.dvl, utc_start_ns + ping, utc_start_ns + st.dvl[i].t_valid.ns, since_ms));
+        nav::DvlVelocity d = st.dvl[i];
+        if (ping >= lock_lost_from_ns && ping < lock_lost_until_ns) {
+          d.valid = false;  // sim/aiding_models.cpp's encoding of a lost bottom lock
+          d.v_d_mps.setZero();
+        }
+        dvl.broadcast(dvl_report(d, sc.dvl, utc_start_ns + ping, utc_start_ns + st.dvl[i].t_valid.ns, since_ms));
         break;
       }
       case Channel::depth: depth.write(depth_sentence(st.depth[i])); break;
@@ -190,29 +200,74 @@ int run_emulator(const EmulateOptions& opt) {
                  static_cast<unsigned long long>(depth.bytes_discarded_unread()));
   };
 
+  // Faults from DIR/control (control_command.hpp); the "until" times are simulated ns, -1 = none.
+  std::array<PtyPort*, 3> ptys = {&imu, &gnss, &depth};
+  std::array<std::int64_t, 3> pty_closed_until{-1, -1, -1};
+  std::int64_t dvl_stopped_until = -1;
   unsigned noise_seed = 1;
-  auto run_command = [&](const std::string& line) {
-    char what[16] = {};
-    char stream[16] = {};
-    unsigned long n = 0;
-    if (std::sscanf(line.c_str(), "%15s %15s %lu", what, stream, &n) == 3 && std::string(what) == "garbage" &&
-        n <= 1'000'000) {
-      const std::string s = stream;
-      if (s == "dvl") {
-        for (unsigned long i = 0; i < n; ++i) dvl.broadcast("{\"type\":\"velocity\",\"data\":{\"vx\":0.1,\"vy\":\n");
-      } else if (s == "imu" || s == "gnss" || s == "depth") {
-        PtyPort& p = s == "imu" ? imu : s == "gnss" ? gnss : depth;
-        p.write(noise_bytes(n, noise_seed++));
-      } else {
-        std::fprintf(stderr, "navsim emulate: control: unknown stream '%s' (imu, gnss, depth, dvl)\n", stream);
-        return;
-      }
-      std::fprintf(stderr, "navsim emulate: control: injected %lu %s of garbage into %s\n", n,
-                   s == "dvl" ? "lines" : "bytes", stream);
+  auto sim_now_ns = [&](std::int64_t mono_ns) {
+    return static_cast<std::int64_t>(static_cast<double>(mono_ns - start_ns) * opt.speed);
+  };
+  auto run_command = [&](const std::string& line, std::int64_t t_sim_ns) {
+    const auto parsed = parse_control_command(line);
+    if (const auto* why = std::get_if<std::string>(&parsed)) {
+      std::fprintf(stderr, "navsim emulate: control: ignored: %s\n", why->c_str());
       return;
     }
-    std::fprintf(stderr, "navsim emulate: control: ignored '%s' (expected: garbage imu|gnss|depth|dvl N)\n",
-                 line.c_str());
+    const ControlCommand& c = std::get<ControlCommand>(parsed);
+    const char* name = to_string(c.stream);
+    const std::int64_t until = t_sim_ns + static_cast<std::int64_t>(c.duration_s * 1e9);
+    PtyPort* pty = c.stream == Stream::dvl ? nullptr : ptys[static_cast<std::size_t>(c.stream)];
+    switch (c.kind) {
+      case FaultKind::garbage:
+        if (pty) {
+          pty->write(noise_bytes(c.count, noise_seed++));
+        } else {
+          for (std::uint64_t i = 0; i < c.count; ++i) dvl.broadcast("{\"type\":\"velocity\",\"data\":{\"vx\":0.1,\"vy\":\n");
+        }
+        std::fprintf(stderr, "navsim emulate: control: injected %llu %s of garbage into %s\n",
+                     static_cast<unsigned long long>(c.count), pty ? "bytes" : "lines", name);
+        break;
+      case FaultKind::close:
+        if (pty) {
+          pty->hang_up();
+          pty_closed_until[static_cast<std::size_t>(c.stream)] = until;
+        } else {
+          dvl.stop();
+          dvl_stopped_until = until;
+        }
+        std::fprintf(stderr, "navsim emulate: control: %s closed at t = %.3f s for %g s\n", name, t_sim_ns * 1e-9,
+                     c.duration_s);
+        break;
+      case FaultKind::lock_loss:
+        lock_lost_from_ns = t_sim_ns;
+        lock_lost_until_ns = until;
+        std::fprintf(stderr, "navsim emulate: control: DVL bottom lock lost at t = %.3f s for %g s\n",
+                     t_sim_ns * 1e-9, c.duration_s);
+        break;
+    }
+  };
+  // Ends the faults whose time is up; a port that cannot be reopened is tried again next time.
+  auto end_faults = [&](std::int64_t t_sim_ns) {
+    for (std::size_t i = 0; i < ptys.size(); ++i) {
+      if (pty_closed_until[i] < 0 || t_sim_ns < pty_closed_until[i]) continue;
+      if (ptys[i]->reopen()) {
+        pty_closed_until[i] = -1;
+        std::fprintf(stderr, "navsim emulate: control: %s back at t = %.3f s on %s\n", ptys[i]->link_path().c_str(),
+                     t_sim_ns * 1e-9, ptys[i]->slave_path().c_str());
+      }
+    }
+    if (dvl_stopped_until >= 0 && t_sim_ns >= dvl_stopped_until) {
+      const std::string why = dvl.restart();
+      if (why.empty()) {
+        dvl_stopped_until = -1;
+        std::fprintf(stderr, "navsim emulate: control: DVL listening again on 127.0.0.1:%u at t = %.3f s\n",
+                     dvl.port(), t_sim_ns * 1e-9);
+      } else if (dvl_restart_failures++ == 0) {
+        std::fprintf(stderr, "navsim emulate: control: DVL cannot listen again on 127.0.0.1:%u: %s (retrying)\n",
+                     dvl.port(), why.c_str());
+      }
+    }
   };
 
   std::size_t k = 0;
@@ -221,7 +276,9 @@ int run_emulator(const EmulateOptions& opt) {
     if (now >= next_service) {
       dvl.service();
       for (PtyPort* p : {&imu, &gnss, &depth}) p->service();
-      for (const std::string& line : control.poll_lines()) run_command(line);
+      const std::int64_t t_sim = sim_now_ns(now);
+      end_faults(t_sim);
+      for (const std::string& line : control.poll_lines()) run_command(line, t_sim);
       next_service = now + kServiceEveryNs;
       if (now >= next_flush) {
         truth_csv.flush();

@@ -20,7 +20,11 @@ std::runtime_error sys_error(const std::string& what) {
 }
 }  // namespace
 
-PtyPort::PtyPort(std::string link_path) : link_path_(std::move(link_path)) {
+PtyPort::PtyPort(std::string link_path) : link_path_(std::move(link_path)) { open_pty(); }
+
+PtyPort::~PtyPort() { close_pty(); }
+
+void PtyPort::open_pty() {
   std::array<char, 256> name{};
   if (::openpty(&master_, &slave_, name.data(), nullptr, nullptr) != 0) throw sys_error("openpty");
   slave_path_ = name.data();
@@ -34,6 +38,7 @@ PtyPort::PtyPort(std::string link_path) : link_path_(std::move(link_path)) {
     ::fcntl(fd, F_SETFD, FD_CLOEXEC);
   }
   // Watched after our own open, so only other openers are counted.
+  readers_ = 0;
   inotify_ = ::inotify_init1(IN_NONBLOCK | IN_CLOEXEC);
   if (inotify_ >= 0 && ::inotify_add_watch(inotify_, slave_path_.c_str(), IN_OPEN | IN_CLOSE) < 0) {
     ::close(inotify_);
@@ -42,21 +47,43 @@ PtyPort::PtyPort(std::string link_path) : link_path_(std::move(link_path)) {
   ::unlink(link_path_.c_str());
   if (::symlink(slave_path_.c_str(), link_path_.c_str()) != 0) {
     const std::runtime_error e = sys_error("cannot link " + link_path_ + " -> " + slave_path_);
-    if (inotify_ >= 0) ::close(inotify_);
-    ::close(master_);
-    ::close(slave_);
+    close_pty();
     throw e;
   }
 }
 
-PtyPort::~PtyPort() {
+void PtyPort::close_pty() {
   ::unlink(link_path_.c_str());
-  if (inotify_ >= 0) ::close(inotify_);
-  if (slave_ >= 0) ::close(slave_);
-  if (master_ >= 0) ::close(master_);
+  for (int* fd : {&inotify_, &slave_, &master_}) {
+    if (*fd >= 0) ::close(*fd);
+    *fd = -1;
+  }
+  readers_ = 0;
+  unread_ += bytes_queued();
+  queue_.clear();
+  head_ = 0;
+}
+
+void PtyPort::hang_up() {
+  if (is_open()) close_pty();
+}
+
+bool PtyPort::reopen() {
+  if (is_open()) return true;
+  try {
+    open_pty();
+    ++reopens_;
+    return true;
+  } catch (const std::runtime_error&) {
+    return false;
+  }
 }
 
 void PtyPort::write(std::span<const std::uint8_t> bytes) {
+  if (!is_open()) {
+    unread_ += bytes.size();
+    return;
+  }
   track_readers();
   if (inotify_ >= 0 && readers_ == 0) {
     unread_ += bytes.size();
@@ -70,6 +97,7 @@ void PtyPort::write(std::span<const std::uint8_t> bytes) {
 }
 
 void PtyPort::service() {
+  if (!is_open()) return;
   track_readers();
   flush_queue();
   std::array<std::uint8_t, 512> junk{};

@@ -13,6 +13,10 @@
 //   later starts with current data, not minutes of stale bytes. Those bytes are counted as
 //   discarded unread. Without inotify every byte is kept for a reader, still bounded.
 // - Bytes a reader writes (commands) are read from the master and discarded.
+// - hang_up() is the cable pulled: the master and the emulator's slave descriptor are closed
+//   (a reader's read() then fails with EIO, poll() reports POLLHUP) and LINK is removed, so
+//   opening it fails too; bytes written meanwhile are discarded unread. reopen() plugs a new
+//   pty in at the same LINK.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -39,6 +43,14 @@ class PtyPort {
   /// kernel queue, drains what readers wrote.
   void service();
 
+  /// Closes the pty (see above); nothing when already closed.
+  void hang_up();
+  /// A new pty at LINK after hang_up(); true when open. False (the port stays closed) when the
+  /// system has no pty or the link cannot be made.
+  bool reopen();
+  bool is_open() const { return master_ >= 0; }
+  std::uint64_t reopens() const { return reopens_; }
+
   const std::string& slave_path() const { return slave_path_; }
   const std::string& link_path() const { return link_path_; }
   std::uint64_t bytes_sent() const { return sent_; }               ///< into the kernel queue
@@ -48,6 +60,8 @@ class PtyPort {
   int readers() const { return readers_; }
 
  private:
+  void open_pty();   ///< throws std::runtime_error
+  void close_pty();
   void track_readers();
   void flush_queue();
   void discard_unread();
@@ -59,7 +73,7 @@ class PtyPort {
   std::string slave_path_, link_path_;
   std::vector<std::uint8_t> queue_;
   std::size_t head_ = 0;  ///< first unsent byte of queue_
-  std::uint64_t sent_ = 0, dropped_ = 0, unread_ = 0;
+  std::uint64_t sent_ = 0, dropped_ = 0, unread_ = 0, reopens_ = 0;
 };
 
 }  // namespace sim::emulate

@@ -271,3 +271,35 @@ TEST(ImuClock, LateBurstOfAnUnbrokenStreamIsNotALoss) {
 }
 
 }  // namespace navd
+
+namespace navd {
+
+TEST(ImuClock, DelayedBlocksOfAnUnbrokenStreamKeepTheSensorsClock) {
+  // A reader descheduled for a while: 2 s of frames (four fit blocks) each arrive 30 ms late,
+  // later than a phase step (2 ms) but within the stamp-delay bound (50 ms), every byte there.
+  // The sensor's clock did not move, so nothing is re-anchored, no sample is a gap, and every
+  // interval is the sensor's period: integrating over the stamps' intervals instead would put
+  // g * (error) into the vertical velocity.
+  SensorSim sim(100.0, 0.0, 12);
+  ImuClock clock(100.0, ClockOptions{});
+  for (const Frame& f : sim.frames(0, 3000)) static_cast<void>(clock.update(f.stamp_ns, f.seq, 0, true));
+  const double period_s = 1.0 / 100.0;
+  std::int64_t max_error_ns = 0;
+  std::int64_t k = 3000;
+  for (Frame f : sim.frames(3000, 4000)) {
+    if (k < 3200) f.stamp_ns += 30'000'000;
+    const ImuTime t = clock.update(f.stamp_ns, f.seq, 0, true);
+    EXPECT_FALSE(t.gap) << k;
+    EXPECT_FALSE(t.reset) << k;
+    EXPECT_NEAR(t.dt_s, period_s, 1e-7) << k;  // the fitted period: ~1 ppm
+    max_error_ns = std::max(max_error_ns, std::abs(t.t.ns - f.truth_ns));
+    ++k;
+  }
+  EXPECT_EQ(clock.status().phase_steps, 0u);
+  EXPECT_EQ(clock.status().counter_resets, 0u);
+  EXPECT_EQ(clock.status().gaps, 0u);
+  // The times stay on the line fitted before the stall (the minimum-delay fit's accuracy).
+  EXPECT_LT(max_error_ns, 1'000'000);
+}
+
+}  // namespace navd

@@ -5,8 +5,10 @@
 
 #include "daemon/control/calibration_history.hpp"
 #include "daemon/control/status_builder.hpp"
+#include "daemon/control/store_entries.hpp"
 #include "daemon/control/utc_text.hpp"
 #include "daemon/control/warnings.hpp"
+#include "daemon/core/sensor_channel.hpp"
 #include "nav/earth.hpp"
 
 namespace navd {
@@ -79,6 +81,125 @@ TEST(ControlStatusBuilder, DegreesAndTheCoresNames) {
   EXPECT_EQ(s.time_sync.state, "pps+gnss");
   EXPECT_EQ(s.aiding.size(), nav::kMeasurementKinds);
   EXPECT_TRUE(s.warnings.empty()) << s.warnings.front();
+}
+
+TEST(ControlStatusBuilder, DvlAltitudeAndBottomLockOfTheLastReport) {
+  DaemonHealth h = healthy();
+  SensorHealth dvl;
+  dvl.name = "dvl";
+  dvl.kind = SensorKind::dvl;
+  dvl.protocol = Protocol::wl_dvl;
+  dvl.altitude_m = 12.5;
+  dvl.bottom_lock = true;
+  h.sensors.push_back(dvl);
+  h.sensors[0].altitude_m = 3.0;  // an IMU has no altitude: never shown as one
+  protocol::Status s = build_status(navigating_snapshot(), h);
+  ASSERT_EQ(s.sensors.size(), 2u);
+  EXPECT_EQ(s.sensors[1].altitude_m, 12.5);
+  EXPECT_TRUE(s.sensors[1].bottom_lock);
+  EXPECT_EQ(s.sensors[0].altitude_m, -1.0);
+  h.sensors[1].altitude_m = -1.0;  // not reported
+  h.sensors[1].bottom_lock = false;
+  s = build_status(navigating_snapshot(), h);
+  EXPECT_EQ(s.sensors[1].altitude_m, -1.0);
+  EXPECT_FALSE(s.sensors[1].bottom_lock);
+}
+
+// The altitude from the Water Linked report's bytes to the Status: parser, bridge, channel health.
+TEST(ControlStatusBuilder, DvlAltitudeFromTheWaterLinkedReportBytes) {
+  struct Sink final : NavInputSink {
+    int aiding = 0;
+    bool push_imu(const ImuInput&) override { return true; }
+    bool push_aiding(const AidingInput&) override { return ++aiding, true; }
+  } sink;
+  DaemonConfig cfg;
+  SensorOptions dvl;
+  dvl.name = "dvl";
+  dvl.kind = SensorKind::dvl;
+  dvl.protocol = Protocol::wl_dvl;
+  dvl.dvl.min_altitude_m = 0.3;
+  UtcClock utc(cfg.clock);
+  SensorChannel ch(SensorIndex{0}, dvl, cfg, utc, sink);
+  auto feed = [&](const std::string& line, std::int64_t t_ns) {
+    const std::vector<std::uint8_t> bytes(line.begin(), line.end());
+    ch.on_chunk(drivers::RxChunk{bytes, t_ns});
+  };
+  auto status_of = [&](std::int64_t now_ns) {
+    DaemonHealth h = healthy();
+    h.sensors.clear();
+    SensorHealth sh;
+    ch.fill(sh, now_ns);
+    h.sensors.push_back(sh);
+    return build_status(navigating_snapshot(), h).sensors.at(0);
+  };
+  EXPECT_EQ(status_of(1'000'000'000).altitude_m, -1.0);  // nothing reported yet
+  feed(R"({"type":"velocity","vx":1.0,"vy":0.0,"vz":0.0,"fom":0.01,"altitude":23.4,"velocity_valid":true,"status":0})" "\n",
+       1'000'000'000);
+  ASSERT_EQ(sink.aiding, 1);
+  protocol::SensorStatus s = status_of(1'100'000'000);
+  EXPECT_NEAR(s.altitude_m, 23.4, 1e-9);
+  EXPECT_TRUE(s.bottom_lock);
+  // Closer than min_altitude_m: the bridge calls it no lock, the Status says so with the altitude.
+  feed(R"({"type":"velocity","vx":1.0,"vy":0.0,"vz":0.0,"fom":0.01,"altitude":0.2,"velocity_valid":true,"status":0})" "\n",
+       1'200'000'000);
+  s = status_of(1'300'000'000);
+  EXPECT_NEAR(s.altitude_m, 0.2, 1e-9);
+  EXPECT_FALSE(s.bottom_lock);
+  // Lock lost (altitude -1 on the wire: absent): unknown altitude, no lock.
+  feed(R"({"type":"velocity","vx":0.0,"vy":0.0,"vz":0.0,"fom":0.01,"altitude":-1,"velocity_valid":false,"status":0})" "\n",
+       1'400'000'000);
+  s = status_of(1'500'000'000);
+  EXPECT_EQ(s.altitude_m, -1.0);
+  EXPECT_FALSE(s.bottom_lock);
+}
+
+TEST(ControlStatusBuilder, StoreEntriesAreTheNewestOfTheHistoryInDegreesAndUtc) {
+  record::StoredCalibration stored;
+  for (int i = 0; i < 11; ++i) {
+    record::CalibrationEntry e;
+    e.calibration.misalignment_rad = nav::Vec3(0.0, 0.0, (1.0 + i) * kDeg);
+    e.calibration.scale_factor = 0.001 * i;
+    e.calibration.sigma_misalignment_rad = nav::Vec3(0.5 * kDeg, 0.5 * kDeg, 0.05 * kDeg);
+    e.calibration.sigma_scale_factor = 0.0005;
+    e.accepted_utc_ns = 1714564800'000'000'000 + i * 86400'000'000'000LL;
+    e.accepted_parameters = {false, false, true, true};
+    e.window = record::DataWindow{true, 1714564200'000'000'000 + i * 86400'000'000'000LL, 1714564700'500'000'000 + i * 86400'000'000'000LL};
+    e.manoeuvre = record::ManoeuvreSummary{748.0 + i, 506.0, 1.5, 0.0, 0.0, 2};
+    stored.history.push_back(e);
+  }
+  stored.history[10].window = record::DataWindow{false, 812'000'000'000, 1300'000'000'000};  // UTC unknown then
+  stored.history[9].manoeuvre.reset();
+  stored.current = stored.history.back();
+  const std::vector<StoreEntryHealth> entries = store_entries(stored);
+  ASSERT_EQ(entries.size(), kStatusStoreEntries);
+  EXPECT_NEAR(entries.front().calibration.misalignment_rad.z(), 4.0 * kDeg, 1e-15);  // history[3]: oldest kept first
+  EXPECT_EQ(store_entries(stored, 2).size(), 2u);
+  EXPECT_TRUE(store_entries(record::StoredCalibration{}).empty());
+
+  DaemonHealth h = healthy();
+  h.store.history = stored.history.size();
+  h.store.entries = entries;
+  const protocol::StoreInfo info = build_status(navigating_snapshot(), h).calibration.store;
+  ASSERT_EQ(info.entries.size(), kStatusStoreEntries);
+  EXPECT_EQ(info.history, 11u);
+  const protocol::StoreEntry& first = info.entries.front();
+  EXPECT_EQ(first.accepted_utc, "2024-05-04T12:00:00.000Z");
+  EXPECT_EQ(first.accepted_unix_s, 1714564800 + 3 * 86400);
+  EXPECT_EQ(first.parameters, (std::array<bool, 4>{false, false, true, true}));
+  EXPECT_NEAR(first.calibration.misalignment_deg[2], 4.0, 1e-12);
+  EXPECT_NEAR(first.sigma.misalignment_deg[2], 0.05, 1e-12);
+  EXPECT_NEAR(first.calibration.scale_factor, 0.003, 1e-15);
+  ASSERT_TRUE(first.has_window);
+  EXPECT_EQ(first.window_start_utc, "2024-05-04T11:50:00.000Z");
+  EXPECT_EQ(first.window_end_utc, "2024-05-04T11:58:20.500Z");
+  ASSERT_TRUE(first.has_manoeuvre);
+  EXPECT_EQ(first.distance_m, 751.0);
+  EXPECT_FALSE(info.entries[6].has_manoeuvre);
+  const protocol::StoreEntry& last = info.entries.back();
+  ASSERT_TRUE(last.has_window);
+  EXPECT_FALSE(last.window_start_utc.has_value());
+  EXPECT_EQ(last.window_start_t_s, 812.0);
+  EXPECT_EQ(last.window_end_t_s, 1300.0);
 }
 
 TEST(ControlStatusBuilder, NoPositionBeforeInitialisation) {

@@ -60,9 +60,34 @@ inline protocol::Status full_status() {
   c.sigma = {{0.125, 0.25, 0.375}, 0.0005};
   c.stored = {{0.25, 1.25, 2.25}, 0.002};
   c.stored_sigma = {{0.05, 0.05, 0.05}, 0.0005};
-  c.store = {true, "/var/lib/navd/calibration.toml", 1714564800, 3};
+  c.store = {true, "/var/lib/navd/calibration.toml", 1714564800, 3, {}};
+  protocol::StoreEntry set;  // set by command: no window, no manoeuvre, UTC unknown
+  set.source = "set";
+  set.calibration = {{0.25, 1.0, 2.0}, 0.001};
+  set.sigma = {{0.5, 0.5, 0.5}, 0.001};
+  protocol::StoreEntry monotonic = set;  // accepted while UTC was unknown
+  monotonic.source = "accept";
+  monotonic.parameters = {false, true, true, true};
+  monotonic.has_window = true;
+  monotonic.window_start_t_s = 812.5;
+  monotonic.window_end_t_s = 1300.25;
+  monotonic.has_manoeuvre = true;
+  monotonic.distance_m = 748.0;
+  monotonic.duration_s = 506.0;
+  monotonic.loops = 1.5;
+  protocol::StoreEntry utc = monotonic;
+  utc.accepted_utc = "2024-05-01T12:00:00.000Z";
+  utc.accepted_unix_s = 1714564800;
+  utc.parameters = {false, false, true, true};
+  utc.calibration = {{0.25, 1.25, 2.25}, 0.002};
+  utc.sigma = {{0.05, 0.05, 0.05}, 0.0005};
+  utc.window_start_utc = "2024-05-01T11:50:00.000Z";
+  utc.window_end_utc = "2024-05-01T11:58:26.000Z";
+  utc.window_start_t_s = utc.window_end_t_s = 0.0;
+  c.store.entries = {set, monotonic, utc};
   s.sensors.push_back({"imu", "imu", "kvh1750", "open", 100.0, 0.01, false, 100000, 3600000, 0, {}, 0});
-  s.sensors.push_back({"dvl", "dvl", "wl-dvl", "reconnecting", 4.0, 12.5, true, 900, 90000, 2, {{"checksum", 3}, {"range", 1}}, 5});
+  s.sensors.push_back({"dvl", "dvl", "wl-dvl", "reconnecting", 4.0, 12.5, true, 900, 90000, 2, {{"checksum", 3}, {"range", 1}}, 5,
+                       7.25, true});
   s.aiding.push_back({"dvl", true, "rejected_gate", 16.0, 3, 11.34, 0.2, true, 12.0, 12.0, 880, 20});
   s.time_sync = {"pps+gnss", 1e-6, 2e-6, 3.5, 3600, 1, 2, 3, 4, 5, 6};
   s.outputs.push_back({"nmea-tcp", "tcp_server", "tcp :10110", 2, 36000, 2500000, 1, 0});

@@ -7,14 +7,18 @@ add_dependencies(daemon_replay_test navsim navd)
 gtest_discover_tests(daemon_replay_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS daemon TIMEOUT 600)
 
 # The e2e tests: emulator + navd + navctl (and gpsd's clients) as separate processes.
-set(NAVD_E2E_TESTS alignment nmea signals gnss_outage garbage)
+set(NAVD_E2E_TESTS alignment nmea signals gnss_outage garbage faults load)
+set(NAVD_E2E_TIMEOUT_load 900)  # NAVD_E2E_LOAD_SPEED=1: ~400 s
 foreach(t IN LISTS NAVD_E2E_TESTS)
   add_executable(daemon_e2e_${t}_test "${CMAKE_CURRENT_LIST_DIR}/e2e_${t}_test.cpp")
   target_link_libraries(daemon_e2e_${t}_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main navd_warnings)
   target_compile_definitions(daemon_e2e_${t}_test PRIVATE NAVSIM_EXE="$<TARGET_FILE:navsim>"
                              NAVD_EXE="$<TARGET_FILE:navd>" NAVCTL_EXE="$<TARGET_FILE:navctl>")
   add_dependencies(daemon_e2e_${t}_test navsim navd navctl)
-  gtest_discover_tests(daemon_e2e_${t}_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 240)
+  if(NOT DEFINED NAVD_E2E_TIMEOUT_${t})
+    set(NAVD_E2E_TIMEOUT_${t} 240)
+  endif()
+  gtest_discover_tests(daemon_e2e_${t}_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT ${NAVD_E2E_TIMEOUT_${t}})
 endforeach()
 
 # The emulator's serial port, in process (no emulator run needed).

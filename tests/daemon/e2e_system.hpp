@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <fstream>
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -246,6 +247,74 @@ inline std::string read_tcp(int port, std::chrono::milliseconds wall) {
   }
   close(s);
   return text;
+}
+
+
+// ---- for the fault and load tests ----------------------------------------------------------------
+
+/// One line into the emulator's fault FIFO DIR/control (sim/emulate/control_fifo.hpp), e.g.
+/// "close imu 2", "close dvl 30", "lock-loss dvl 60", "garbage gnss 400".
+inline void send_fault(const System& sys, const std::string& line) {
+  std::ofstream control(sys.dir() + "/control");
+  control << line << "\n" << std::flush;
+}
+
+/// Simulated seconds (the truth's time axis) of a status's UTC; -1 while UTC is unknown.
+inline double truth_time_s(const json& st) { return utc_to_truth_s(st.value("utc", "")).value_or(-1.0); }
+
+/// Polls the status until navd's solution has reached truth time t_s; the last status seen.
+/// The timeout is that much simulated time at `speed` plus a minute for a loaded machine.
+inline std::optional<json> status_at_truth_s(const System& sys, double t_s, double speed) {
+  std::optional<json> last;
+  poll_until(
+      [&] {
+        last = sys.status();
+        return last && truth_time_s(*last) >= t_s;
+      },
+      std::chrono::milliseconds(static_cast<int>(t_s / speed * 1000) + 60'000));
+  return last;
+}
+
+/// The element of st[list] whose `key` is `value` (sensors by "name", aiding by "kind"); an
+/// empty object when there is none.
+inline json entry(const json& st, const std::string& list, const std::string& key, const std::string& value) {
+  if (st.contains(list))
+    for (const auto& e : st[list])
+      if (e.value(key, "") == value) return e;
+  return json::object();
+}
+
+inline double horizontal_sigma_m(const json& st) {
+  return std::hypot(st["sigma_position_ned_m"][0].get<double>(), st["sigma_position_ned_m"][1].get<double>());
+}
+
+/// "" when the horizontal position is within kSigmaBound of navd's sigma + margin_m per axis,
+/// else what is off (with the status).
+inline std::string position_outside_sigma(const System& sys, const json& st, double margin_m) {
+  const auto err = horizontal_error_m(sys, st);
+  if (!err) return "no truth for the status " + st.dump();
+  std::string why;
+  for (int i = 0; i < 2; ++i) {
+    const double sigma = st["sigma_position_ned_m"][i].get<double>();
+    if (!(std::abs((*err)[static_cast<std::size_t>(i)]) <= kSigmaBound * sigma + margin_m))
+      why += std::string(i == 0 ? "north" : "east") + " error " + std::to_string((*err)[static_cast<std::size_t>(i)]) +
+             " m, sigma " + std::to_string(sigma) + " m; ";
+  }
+  return why;
+}
+
+/// Horizontal error magnitude against the truth in metres (-1 when unknown), for reports.
+inline double horizontal_error_norm_m(const System& sys, const json& st) {
+  const auto err = horizontal_error_m(sys, st);
+  return err ? std::hypot((*err)[0], (*err)[1]) : -1.0;
+}
+
+/// Resident set size of a process in KiB (/proc/PID/status VmRSS), -1 if unreadable.
+inline long rss_kib(pid_t pid) {
+  std::ifstream f("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(f, line);)
+    if (line.rfind("VmRSS:", 0) == 0) return std::stol(line.substr(6));
+  return -1;
 }
 
 }  // namespace navd_e2e

@@ -70,6 +70,9 @@ TEST(Navctl, StatusJsonIsOneObjectWithTheContractKeys) {
   ASSERT_EQ(human.exit_code, 0) << human.err;
   EXPECT_NE(human.out.find("dead_reckoning"), std::string::npos) << human.out;
   EXPECT_NE(human.out.find("Complete a full port loop"), std::string::npos);
+  // The DVL's altitude and the newest stored calibration (test::full_status()).
+  EXPECT_NE(human.out.find("altitude 7."), std::string::npos) << human.out;
+  EXPECT_NE(human.out.find("last accept gamma,k 2024-05-01T12:00:00.000Z (3 in history)"), std::string::npos) << human.out;
 }
 
 TEST(Navctl, CommandsExitZeroWhenDoneOneWhenRefused) {

@@ -19,6 +19,7 @@
 #include <boost/asio/io_context.hpp>
 
 #include "daemon/output/nmea_output.hpp"
+#include "daemon/output/step_outputs.hpp"
 #include "daemon/output/serial_sink.hpp"
 #include "daemon/output/tcp_server_sink.hpp"
 #include "daemon/output/udp_sink.hpp"
@@ -328,13 +329,14 @@ TEST(OutputNmeaOutput, FactoryComposesAndSendsOverUdp) {
   o.sentences = {{"HDT", 10.0, "HE"}};
   auto out = make_nmea_output(io, o, {});
   out->start();
+  StepOutputs steps({o});
   NavSnapshot s;
   s.mode = NavMode::dead_reckoning;
   s.solution.phase = nav::AlignPhase::Navigating;
   s.solution.rpy_rad = nav::Vec3(0, 0, M_PI / 2);
   for (int k = 0; k <= 10; ++k) {  // 0.1 s at 100 Hz: sets the slots, then one HDT at 0.1 s
     s.solution.t.ns = 1'000'000'000LL + k * 10'000'000LL;
-    out->on_snapshot(s, std::nullopt, s.solution.t.ns);
+    steps.compose(s, std::nullopt, s.solution.t.ns, [&](std::size_t, const NmeaBatch& b) { out->send(b.text, b.refused); });
   }
   char buf[128];
   const ssize_t n = ::recv(rx, buf, sizeof buf, 0);

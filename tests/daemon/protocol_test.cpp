@@ -57,6 +57,59 @@ TEST(ProtocolStatus, UnknownNumbersTravelAsNull) {
   EXPECT_FALSE(back->utc.has_value());
 }
 
+TEST(ProtocolStatus, DvlAltitudeAndStoreEntriesOnTheWire) {
+  const json j = reparse(to_json(test::full_status()));
+  EXPECT_EQ(j["sensors"][1]["altitude_m"], 7.25);
+  EXPECT_EQ(j["sensors"][1]["bottom_lock"], true);
+  EXPECT_TRUE(j["sensors"][0]["altitude_m"].is_null());  // not a DVL: unknown
+  const json& e = j["calibration"]["store"]["entries"];
+  ASSERT_EQ(e.size(), 3u);
+  EXPECT_TRUE(e[0]["window"].is_null());
+  EXPECT_TRUE(e[0]["manoeuvre"].is_null());
+  EXPECT_TRUE(e[0]["accepted_utc"].is_null());
+  EXPECT_EQ(e[0]["parameters"], json::array({"alpha", "beta", "gamma", "k"}));
+  EXPECT_EQ(e[1]["window"]["start_t_s"], 812.5);
+  EXPECT_TRUE(e[1]["window"]["start_utc"].is_null());
+  EXPECT_EQ(e[2]["parameters"], json::array({"gamma", "k"}));
+  EXPECT_EQ(e[2]["accepted_utc"], "2024-05-01T12:00:00.000Z");
+  EXPECT_EQ(e[2]["window"]["end_utc"], "2024-05-01T11:58:26.000Z");
+  EXPECT_TRUE(e[2]["window"]["end_t_s"].is_null());
+  EXPECT_EQ(e[2]["manoeuvre"]["distance_m"], 748.0);
+  EXPECT_EQ(e[2]["calibration"]["misalignment_deg"][2], 2.25);
+  EXPECT_EQ(e[2]["sigma"]["scale_factor"], 0.0005);
+}
+
+TEST(ProtocolStatus, TelemetryWithoutTheNewerKeysStillReads) {
+  // A navd (or a recorded telemetry file) from before altitude_m, bottom_lock and entries.
+  json j = to_json(test::full_status());
+  for (json& s : j["sensors"]) {
+    s.erase("altitude_m");
+    s.erase("bottom_lock");
+  }
+  j["calibration"]["store"].erase("entries");
+  Result<Status> back = parse_status(j);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back->sensors[1].altitude_m, -1.0);
+  EXPECT_FALSE(back->sensors[1].bottom_lock);
+  EXPECT_TRUE(back->calibration.store.entries.empty());
+  // Present but wrong: an error naming the key, never an exception.
+  j = to_json(test::full_status());
+  j["calibration"]["store"]["entries"][2]["parameters"] = json::array({"gamma", "delta"});
+  back = parse_status(j);
+  ASSERT_FALSE(back.ok());
+  EXPECT_NE(back.error().find("calibration.store.entries[2].parameters"), std::string::npos) << back.error();
+  j = to_json(test::full_status());
+  j["sensors"][1]["altitude_m"] = "high";
+  back = parse_status(j);
+  ASSERT_FALSE(back.ok());
+  EXPECT_NE(back.error().find("sensors[1].altitude_m"), std::string::npos) << back.error();
+  j = to_json(test::full_status());
+  j["sensors"][1]["altitude_m"] = -3.0;  // absurd: unknown
+  back = parse_status(j);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back->sensors[1].altitude_m, -1.0);
+}
+
 TEST(ProtocolStatus, ExtraKeysAreIgnored) {
   json j = to_json(test::full_status());
   j["added_in_a_later_version"] = {{"x", 1}};

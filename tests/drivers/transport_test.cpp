@@ -12,6 +12,7 @@
 #include "drivers/kvh/kvh_parser.hpp"
 #include "drivers/transport/backoff.hpp"
 #include "drivers/transport/rate_limited_log.hpp"
+#include "drivers/transport/serial_port_opener.hpp"
 #include "drivers/transport/serial_transport.hpp"
 #include "drivers/transport/tcp_client_transport.hpp"
 #include "drivers/transport/udp_receiver_transport.hpp"
@@ -131,6 +132,45 @@ TEST(SerialTransport, OddChunksArriveIntactWithMonotonicStamps) {
   EXPECT_GE(c.stamps.front(), t0);
   EXPECT_LE(c.stamps.back(), mono_now_ns());
   EXPECT_EQ(port->stats().bytes, bytes.size());
+}
+
+TEST(SerialPortOpener, SaysWhichStepFailedAndLeavesThePortClosed) {
+  asio::io_context io;
+  SerialPortOpener missing(io, "/dev/navd-no-such-tty", 9600, kFastBackoff);
+  const auto f = missing.open();
+  ASSERT_TRUE(f.has_value());
+  EXPECT_EQ(f->what, "open /dev/navd-no-such-tty");
+  EXPECT_TRUE(f->ec);
+  EXPECT_FALSE(missing.is_open());
+  // /dev/null exists but is no tty (Asio already fails it while opening: it makes the tty raw).
+  SerialPortOpener not_a_tty(io, "/dev/null", 9600, kFastBackoff);
+  const auto g = not_a_tty.open();
+  ASSERT_TRUE(g.has_value());
+  EXPECT_NE(g->what.find("/dev/null"), std::string::npos) << g->what;
+  EXPECT_FALSE(not_a_tty.is_open());
+}
+
+TEST(SerialPortOpener, RetriesAfterTheBackoffUnlessStopped) {
+  asio::io_context io;
+  transport_test::SocatPty pty;
+  ASSERT_TRUE(pty.ok());
+  SerialPortOpener opener(io, pty.a(), 115200, kFastBackoff);
+  ASSERT_FALSE(opener.open().has_value());
+  EXPECT_TRUE(opener.is_open());
+  bool retried = false;
+  opener.close_and_retry([&] { retried = true; });
+  EXPECT_FALSE(opener.is_open());
+  run_until(io, [&] { return retried; }, 2s);
+  EXPECT_TRUE(retried);
+  EXPECT_FALSE(opener.open().has_value());
+  EXPECT_TRUE(opener.is_open());
+
+  bool fired = false;
+  opener.close_and_retry([&] { fired = true; });
+  opener.stop();
+  io.restart();
+  io.run_for(100ms);  // well past the 20 ms back-off: a stopped retry never fires
+  EXPECT_FALSE(fired);
 }
 
 TEST(SerialTransport, MissingDeviceIsRetriedNotFatal) {

@@ -242,8 +242,8 @@ TEST(InertialFrameAligner, PerfectSensorsMooredWavesOnlyTheBoundedWaveLeak) {
 
 // Heavier weather at the mooring: roll 10 deg / 8 s, pitch 5 deg / 10 s, yaw 3 deg / 15 s,
 // heave 2 m / 9 s, surge 1 m / 12 s, sway 1 m / 10 s, FOG-100 errors. The heading must stay inside
-// 3 sigma of the sensor bound plus the wave-leak bound (which at 300 s is now comparable, at
-// 600 s negligible), the tilt inside 3 sigma plus 1e-5 rad (larger two-sample coning/sculling
+// 3 sigma of the sensor bound plus the wave-leak bound (comparable to the sensor bound at 300 s,
+// negligible at 600 s), the tilt inside 3 sigma plus 1e-5 rad (larger two-sample coning/sculling
 // residual of the 10 deg roll).
 TEST(InertialFrameAligner, HeavyWeatherAtTheMooring) {
   Motion m = moored_waves(45.0, 123.0);

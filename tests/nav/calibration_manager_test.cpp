@@ -156,3 +156,17 @@ TEST(CalibrationManager, PoorGnssQualityPausesWithItsReason) {
   rig.run(2.0);  // good fixes again (quality unknown = not blocking)
   EXPECT_FALSE(cm.status().paused);
 }
+
+TEST(CalibrationManager, ScaleFactorFloorFollowsTheSoundSpeedDrift) {
+  // No drift modelled: no floor, the configured threshold alone decides.
+  EXPECT_EQ(scale_factor_sigma_floor(0.1, 0.0, 600.0, 1000.0), 0.0);
+  // At the start the drift's own sigma (0.2 %) bounds the constant part (with a 10 % prior).
+  EXPECT_NEAR(scale_factor_sigma_floor(0.1, 0.002, 600.0, 0.0), 0.002 / std::sqrt(1.0 + 0.0004), 1e-12);
+  // After T = 2 tau the drift has averaged down by sqrt(1 + T / (2 tau)) = sqrt(2).
+  EXPECT_NEAR(scale_factor_sigma_floor(1e9, 0.002, 600.0, 1200.0), 0.002 / std::sqrt(2.0), 1e-12);
+  // realistic.toml's drift after ~1000 s collecting: above the 0.1 % acceptance threshold, which is
+  // why the manager applies the threshold to the part the manoeuvre can reduce.
+  EXPECT_GT(scale_factor_sigma_floor(0.1, 0.002, 600.0, 1000.0), 0.001);
+  // Garbage (negative time) is treated as no data yet, never as more information.
+  EXPECT_EQ(scale_factor_sigma_floor(0.1, 0.002, 600.0, -5.0), scale_factor_sigma_floor(0.1, 0.002, 600.0, 0.0));
+}

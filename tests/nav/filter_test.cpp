@@ -294,6 +294,35 @@ TEST(FilterGating, PersistentGnssRejectionResetsThePositionCovariance) {
   EXPECT_LT(err.head<2>().norm(), 5.0);
 }
 
+TEST(FilterGating, PersistentGnssVelocityRejectionResetsTheVelocityCovariance) {
+  // An INS whose velocity is 2 m/s off with a claimed sigma of 1 cm/s (what a stretch of free
+  // inertial on a mistimed IMU leaves): every horizontal GNSS velocity (RMC speed/course, sigma
+  // 5 cm/s) scores NIS ~ (2 / 0.05)^2 ~ 1600 against a gate of 18 and is rejected. Without a
+  // reset the velocity would never be corrected (position resets alone only chase it); after
+  // position_reset_after_s of steady rejection the velocity covariance is widened instead.
+  Fixture f;
+  InitialState init = perturbed_start(f.gen.truth(), f.gen);
+  init.velocity_n_mps = f.gen.truth().v_n_mps + Vec3(1.6, -1.2, 0.0);
+  init.sigma_velocity_ned_mps = Vec3::Constant(0.01);
+  f.nav.initialize(init);
+  int rejected = 0;
+  for (int k = 1; k <= 2000; ++k) {
+    f.nav.propagate(f.gen.step());
+    if (k % 100 == 0) {
+      GnssVelocity v;
+      v.t_valid = f.gen.truth().t;
+      v.v_n_mps = f.gen.truth().v_n_mps;
+      v.has_vertical = false;
+      if (f.nav.update(v).status == UpdateStatus::RejectedGate) ++rejected;
+    }
+  }
+  const Solution& s = f.nav.solution();
+  EXPECT_EQ(s.counters.velocity_resets, 1u);
+  EXPECT_NEAR(rejected, f.cfg.position_reset_after_s + 1, 1.0);  // one per second until the reset
+  // Taken since: the horizontal velocity is back within a few GNSS sigma.
+  EXPECT_LT((s.velocity_n_mps - f.gen.truth().v_n_mps).head<2>().norm(), 0.2);
+}
+
 TEST(FilterGating, PerKindGateCanBeDisabled) {
   SimpleScenario sc;
   NavigatorConfig cfg = simple_config(sc);

@@ -22,6 +22,7 @@ struct Whole {
   double tau = 0.0;  // DVL time offset
   Vec3 db = Vec3::Zero();  // DVL bias, DVL frame
   Vec3 dl = Vec3::Zero();  // DVL lever-arm correction, body
+  double e = 0.0;          // DVL sound-speed scale error
 };
 
 /// x (+) dx with the filter's error definitions (nav/state_index.hpp).
@@ -38,10 +39,11 @@ Whole perturb(const Whole& x, const StateVec& dx) {
   y.tau += dx(kDvlTime);
   y.db += dx.segment<3>(kDvlBias);
   y.dl += dx.segment<3>(kDvlLever);
+  y.e += dx(kDvlSoundSpeed);
   return y;
 }
 
-constexpr double kTauG = 3600.0, kTauA = 1800.0, kTauGnss = 300.0, kTauDvlBias = 200.0;
+constexpr double kTauG = 3600.0, kTauA = 1800.0, kTauGnss = 300.0, kTauDvlBias = 200.0, kTauSoundSpeed = 600.0;
 
 /// Continuous nonlinear INS dynamics driven by the measured rate/specific force (Groves 2013
 /// eqs. 5.46, 5.54, 5.56 in NED), written out here independently of the filter code.
@@ -50,6 +52,7 @@ struct Deriv {
   Vec3 dv;
   Vec3 w_body, w_nav;  // attitude: dC = C [w_body x] - [w_nav x] C
   Vec3 dbg, dba, dgb, ddb;
+  double de;
 };
 
 Deriv dynamics(const Whole& x, const Vec3& w_meas, const Vec3& f_meas) {
@@ -70,6 +73,7 @@ Deriv dynamics(const Whole& x, const Vec3& w_meas, const Vec3& f_meas) {
   d.dba = -x.ba / kTauA;
   d.dgb = -x.gb / kTauGnss;
   d.ddb = -x.db / kTauDvlBias;
+  d.de = -x.e / kTauSoundSpeed;
   return d;
 }
 
@@ -104,6 +108,7 @@ StateVec error_rate(const Whole& x, const StateVec& dx, const Vec3& w, const Vec
   d(kDvlTime) = 0.0;  // a constant offset
   d.segment<3>(kDvlBias) = dt.ddb - de.ddb;
   d.segment<3>(kDvlLever).setZero();  // a constant
+  d(kDvlSoundSpeed) = dt.de - de.de;
   return d;
 }
 
@@ -119,6 +124,7 @@ Whole make_state(double lat_deg, double h_m, const Vec3& v, const Vec3& rpy_deg)
   x.gb = Vec3(3.0, -2.0, 1.0);
   x.db = Vec3(2e-3, -1e-3, 1.5e-3);
   x.dl = Vec3(0.03, -0.02, 0.05);
+  x.e = 0.003;
   return x;
 }
 
@@ -136,6 +142,7 @@ StateVec perturbation_scale() {
   s(kDvlTime) = 1e-3;
   s.segment<3>(kDvlBias).setConstant(1e-4);
   s.segment<3>(kDvlLever).setConstant(1e-3);
+  s(kDvlSoundSpeed) = 1e-5;
   return s;
 }
 
@@ -159,7 +166,7 @@ TEST_P(ErrorModelJacobian, MatchesNumericalJacobianOfTheNonlinearDynamics) {
   const Whole x = make_state(c.lat_deg, c.h_m, c.v, c.rpy_deg);
   const Mat3 C = x.q.toRotationMatrix();
   const ErrorModelPoint point{x.p, x.v, C, C * (c.f_meas - x.ba), Earth::wgs84().gravity_jacobian_ned(x.p.lat_rad, x.p.h_m)};
-  const StateMat F = error_model_F(point, ErrorModelTaus{kTauG, kTauA, kTauGnss, kTauDvlBias});
+  const StateMat F = error_model_F(point, ErrorModelTaus{kTauG, kTauA, kTauGnss, kTauDvlBias, kTauSoundSpeed});
 
   const StateVec scale = perturbation_scale();
   const double h = 1e-3;
@@ -183,7 +190,7 @@ TEST(ErrorModel, SparseProductEqualsDenseProduct) {
   const Whole x = make_state(33.0, 10.0, Vec3(1.0, -0.5, 0.1), Vec3(4, -3, 200));
   const Mat3 C = x.q.toRotationMatrix();
   const ErrorModelPoint point{x.p, x.v, C, Vec3(0.2, -0.1, -9.81), Earth::wgs84().gravity_jacobian_ned(x.p.lat_rad, x.p.h_m)};
-  const ErrorModelTaus taus{kTauG, kTauA, kTauGnss, kTauDvlBias};
+  const ErrorModelTaus taus{kTauG, kTauA, kTauGnss, kTauDvlBias, kTauSoundSpeed};
   StateMat M = StateMat::Random();
   StateMat out;
   multiply_F(error_model_blocks(point, taus), M, out);
@@ -208,6 +215,7 @@ Nominal nominal_of(const Whole& x, const Vec3& gyro_raw) {
   n.dvl_time_offset_s = x.tau;
   n.dvl_bias_d_mps = x.db;
   n.dvl_lever_correction_b_m = x.dl;
+  n.dvl_sound_speed_scale = x.e;
   return n;
 }
 
@@ -307,6 +315,10 @@ TEST(MeasurementModels, DvlPredictsThePapersEquationByHand) {
   EXPECT_LT((-m.y - expected).norm(), 1e-6);  // residual from Earth rate x zero lever: exactly 0
   // R: 0.4 % of speed + 2 mm/s per axis (measured speed 0 here -> 2 mm/s).
   EXPECT_NEAR(std::sqrt(m.R(0, 0)), 0.002, 1e-12);
+  // Sound 0.2 % faster than the DVL assumes: every velocity it reports is 0.2 % larger.
+  n.dvl_sound_speed_scale = 0.002;
+  const Linearized<3> slow = dvl_model(n, z, DvlSpec{});
+  EXPECT_LT((-slow.y - 1.002 * expected).norm(), 1e-6);
 }
 
 namespace {

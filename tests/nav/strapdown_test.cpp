@@ -136,7 +136,7 @@ ConingErrors run_coning(bool corrections) {
   const Vec3 w_ie = e.omega_ie_n(p0.lat_rad);
   const Vec3 g = e.gravity_n(p0.lat_rad, p0.h_m);
   Strapdown ins;
-  ins.set_high_order_corrections(corrections);
+  ins.set_increment_corrections(corrections);
   NavState s0;
   s0.position = p0;
   s0.q_n_b = Quat(cone.C(0.0));

@@ -1,5 +1,6 @@
 # Tests of navtui (label tui): the pure view model, the client pieces, and end to end in tmux.
 find_program(NAVD_TMUX tmux)
+find_package(nlohmann_json 3 REQUIRED)
 
 add_library(tui_test_script STATIC telemetry_script.cpp)
 target_include_directories(tui_test_script PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -23,3 +24,18 @@ target_compile_definitions(tui_tmux_test PRIVATE
   SCREENS_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 add_dependencies(tui_tmux_test navtui)
 gtest_discover_tests(tui_tmux_test PROPERTIES LABELS tui DISCOVERY_TIMEOUT 30)
+
+# End to end against the real system (label e2e): navsim emulate + navd (tests/daemon's e2e
+# harness) and navtui in tmux, the calibration walked with keys. Writes screens_system_*.txt.
+add_executable(tui_system_tmux_test tmux_system_test.cpp)
+target_include_directories(tui_system_tmux_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/daemon)
+target_link_libraries(tui_system_tmux_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main navd_warnings)
+target_compile_definitions(tui_system_tmux_test PRIVATE
+  NAVTUI_PATH="$<TARGET_FILE:navtui>"
+  TMUX_PATH="${NAVD_TMUX}"
+  SCREENS_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  NAVSIM_EXE="$<TARGET_FILE:navsim>"
+  NAVD_EXE="$<TARGET_FILE:navd>"
+  NAVCTL_EXE="$<TARGET_FILE:navctl>")
+add_dependencies(tui_system_tmux_test navtui navsim navd navctl)
+gtest_discover_tests(tui_system_tmux_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 300)

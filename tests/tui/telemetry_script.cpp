@@ -34,7 +34,7 @@ protocol::Status base(double t_s) {
   s.sigma_attitude_deg = {0.01, 0.01, 0.08};
   protocol::SensorStatus imu{"imu", "imu", "kvh1750", "open", 1000.0, 0.001, false, 100000, 3600000, 0, {}, 0};
   protocol::SensorStatus gnss{"gnss", "gnss", "nmea", "open", 1.0, 0.4, false, 300, 20000, 0, {{"checksum", 2}}, 0};
-  protocol::SensorStatus dvl{"dvl", "dvl", "wl-dvl", "open", 8.0, 0.1, false, 2400, 200000, 0, {}, 0};
+  protocol::SensorStatus dvl{"dvl", "dvl", "wl-dvl", "open", 8.0, 0.1, false, 2400, 200000, 0, {}, 0, 23.4, true};
   protocol::SensorStatus depth{"depth", "depth", "prvat", "open", 4.0, 0.2, false, 1200, 40000, 0, {}, 0};
   s.sensors = {imu, gnss, dvl, depth};
   protocol::AidingStatus gp;
@@ -56,6 +56,31 @@ protocol::Status base(double t_s) {
   c.store.message = "/var/lib/navd/dvl_calibration.json";
   c.store.accepted_unix_s = 1748000000;
   c.store.history = 2;
+  // Both accepts of the history: the first took everything, the second kept the stored alpha.
+  protocol::StoreEntry first;
+  first.accepted_utc = "2025-05-13T09:06:40.000Z";
+  first.accepted_unix_s = 1747127200;
+  first.source = "accept";
+  first.calibration = {{0.0, 0.4, 0.9}, 0.0018};
+  first.sigma = {{1.0, 0.3, 0.3}, 0.0012};
+  first.has_window = true;
+  first.window_start_utc = "2025-05-13T08:50:00.000Z";
+  first.window_end_utc = "2025-05-13T09:05:30.000Z";
+  first.has_manoeuvre = true;
+  first.distance_m = 1810.0;
+  first.duration_s = 930.0;
+  first.loops = 2.1;
+  protocol::StoreEntry second = first;
+  second.accepted_utc = "2025-05-23T11:33:20.000Z";
+  second.accepted_unix_s = 1748000000;
+  second.parameters = {false, true, true, true};
+  second.calibration = {{0.0, 0.5, 1.0}, 0.002};
+  second.sigma = {{1.0, 0.3, 0.3}, 0.001};
+  second.window_start_utc = "2025-05-23T11:20:00.000Z";
+  second.window_end_utc = "2025-05-23T11:32:10.000Z";
+  second.distance_m = 1520.0;
+  second.duration_s = 730.0;
+  c.store.entries = {first, second};
   c.stored = {{0.0, 0.5, 1.0}, 0.002};
   c.stored_sigma = {{1.0, 0.3, 0.3}, 0.001};
   c.generation = 3;
@@ -137,7 +162,11 @@ ScriptedRun scripted_calibration() {
         s.sensors[1].age_s = 12.0;
         s.warnings.push_back("GNSS lost: dead reckoning on the DVL (horizontal sigma 2.2 m)");
       }
-      if (std::string(p.reason) == "no_bottom_lock") s.aiding[1].status = "rejected_no_lock";
+      if (std::string(p.reason) == "no_bottom_lock") {
+        s.aiding[1].status = "rejected_no_lock";
+        s.sensors[2].altitude_m = 0.2;  // below the DVL's minimum: it says no lock
+        s.sensors[2].bottom_lock = false;
+      }
       set_parameters(s, 0.0, false);
       s.calibration.progress = 0.0;
       run.lines.push_back(s);

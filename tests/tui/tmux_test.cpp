@@ -6,80 +6,22 @@
 // screen asserted on is written to SCREENS_DIR/screens_<test>.txt (the captures in docs/tui.md).
 #include <gtest/gtest.h>
 
-#include <cstdio>
-#include <fstream>
 #include <thread>
 
 #include "fake_navd.hpp"
 #include "protocol/parameters.hpp"
 #include "telemetry_script.hpp"
+#include "tmux_pane.hpp"
 
 namespace navd::tui {
 namespace {
 
 using namespace std::chrono_literals;
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-std::string run_output(const std::string& cmd) {
-  std::string out;
-  if (FILE* p = ::popen(cmd.c_str(), "r")) {
-    char buf[4096];
-    for (std::size_t n; (n = std::fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
-    ::pclose(p);
-  }
-  return out;
-}
-
-class Tmux {
- public:
-  Tmux(const std::string& dir, int w, int h, const std::string& locale, const std::string& args)
-      : base_(std::string("LC_ALL=") + locale + " " + TMUX_PATH + " -u -S " + quote(dir + "/tmux-" + std::to_string(w) + ".sock")) {
-    const std::string inner = "env LC_ALL=" + locale + " NO_COLOR=1 " + quote(NAVTUI_PATH) + " " + args;
-    ok_ = std::system((base_ + " -f /dev/null new-session -d -s t -x " + std::to_string(w) + " -y " + std::to_string(h) + " " +
-                       quote(inner + "; sleep 30")).c_str()) == 0;
-  }
-  ~Tmux() { std::system((base_ + " kill-server 2>/dev/null").c_str()); }
-  bool ok() const { return ok_; }
-  std::string capture() const { return run_output(base_ + " capture-pane -p -t t"); }
-  void keys(const std::string& k, int times = 1) const {
-    std::system((base_ + " send-keys -t t -N " + std::to_string(times) + " " + k).c_str());
-  }
-  /// Until the screen shows `text` (a generous deadline: a hang fails, a slow machine does not).
-  bool wait_for(const std::string& text, std::chrono::seconds timeout = 30s) const {
-    const auto deadline = std::chrono::steady_clock::now() + timeout;
-    while (std::chrono::steady_clock::now() < deadline) {
-      if (capture().find(text) != std::string::npos) return true;
-      std::this_thread::sleep_for(50ms);
-    }
-    return false;
-  }
-
- private:
-  std::string base_;
-  bool ok_ = false;
-};
-
-class Screens {
- public:
-  explicit Screens(const std::string& name) : out_(std::string(SCREENS_DIR) + "/screens_" + name + ".txt") {}
-  void add(const std::string& title, const std::string& screen) { out_ << "### " << title << "\n\n```\n" << screen << "```\n\n"; }
-
- private:
-  std::ofstream out_;
-};
-
-bool has(const std::string& s, const std::string& t) { return s.find(t) != std::string::npos; }
-
-bool has_braille(const std::string& s) {
-  for (std::size_t i = 0; i + 2 < s.size(); ++i)
-    if (static_cast<unsigned char>(s[i]) == 0xE2 && (static_cast<unsigned char>(s[i + 1]) & 0xFC) == 0xA0) return true;
-  return false;
-}
+using test::has;
+using test::has_braille;
+using test::quote;
+using test::Screens;
+using test::Tmux;
 
 // Step the paused replay so that record `index` is the latest shown.
 struct Stepper {

@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
+#include <set>
 
 #include "protocol/parameters.hpp"
 #include "telemetry_script.hpp"
@@ -103,9 +105,92 @@ TEST(TuiViewModel, PrechecksSayWhatIsNotYetOkAndWhy) {
   h.play(6);  // no bottom lock, under way
   s = h.screen();
   EXPECT_TRUE(contains(s.text, "[ok]      GNSS fix and quality"));
-  EXPECT_TRUE(contains(s.text, "[not yet] DVL bottom lock      the DVL has no bottom lock")) << s.text;
+  EXPECT_TRUE(contains(s.text, "[not yet] DVL bottom lock      the DVL has no bottom lock (altitude 0.2 m)")) << s.text;
   EXPECT_TRUE(contains(s.text, "[ok]      Speed"));
   EXPECT_TRUE(contains(s.text, "navd starts collecting by itself"));
+
+  h.play(9);  // the DVL reports its altitude with bottom lock
+  h.ui.step = Step::prechecks;
+  s = h.screen();
+  EXPECT_TRUE(contains(s.text, "[ok]      DVL bottom lock      bottom lock, altitude 23.4 m, dvl 8.0 Hz")) << s.text;
+  // The DVL itself says no lock although navd's reason does not (yet): not ok, with its altitude.
+  h.status.sensors[2].bottom_lock = false;
+  h.status.sensors[2].altitude_m = 0.1;
+  s = h.screen();
+  EXPECT_TRUE(contains(s.text, "[not yet] DVL bottom lock      the DVL has no bottom lock (altitude 0.1 m)")) << s.text;
+  // An older navd sends no altitude: the check falls back to navd's reason and the filter.
+  h.status.sensors[2].altitude_m = -1.0;
+  s = h.screen();
+  EXPECT_TRUE(contains(s.text, "[ok]      DVL bottom lock      bottom lock, dvl 8.0 Hz")) << s.text;
+}
+
+TEST(TuiViewModel, HistoryShowsEveryEntryWithDateDataWindowAndValues) {
+  Harness h;
+  h.play(h.run.lines.size() - 1);
+  handle_key(h.ui, '4', &h.status, h.conn);
+  Shot s = h.screen(160, 48);
+  const Panel* p = s.frame.panel("history");
+  ASSERT_NE(p, nullptr);
+  // Newest first: date, what was taken (. = kept), the data window, distance, values; sigma below.
+  EXPECT_TRUE(contains(s.text, "2025-05-23 11:33  . b g k  11:20-11:32  1520 m  +0.000  +0.500  +1.000  +0.200")) << s.text;
+  EXPECT_TRUE(contains(s.text, "sigma   1.000   0.300   0.300   0.100")) << s.text;
+  EXPECT_TRUE(contains(s.text, "2025-05-13 09:06  a b g k  08:50-09:05  1810 m  +0.000  +0.400  +0.900  +0.180"));
+  EXPECT_LT(s.text.find("2025-05-23 11:33  ."), s.text.find("2025-05-13 09:06  a"));
+  EXPECT_TRUE(contains(s.text, "accepted (UTC)    taken    data           dist   a deg   b deg   g deg     k %")) << s.text;
+  // 80x24: the newest entry still fits under the decision.
+  s = h.screen(80, 24);
+  expect_fits(s.frame);
+  ASSERT_NE(s.frame.panel("history"), nullptr);
+  EXPECT_TRUE(contains(s.text, "2025-05-23 11:33  . b g k  11:20-11:32  1520 m  +0.000  +0.500  +1.000  +0.200")) << s.text;
+  // UTF-8: the Greek letters.
+  EXPECT_TRUE(contains(h.screen(80, 24, true).text, "2025-05-23 11:33  . β γ k  11:20-11:32")) << h.screen(80, 24, true).text;
+  // A window in monotonic time (UTC unknown at the accept) and no entries at all are said so.
+  h.status.calibration.store.entries.back().window_start_utc.reset();
+  h.status.calibration.store.entries.back().window_end_utc.reset();
+  h.status.calibration.store.entries.back().window_start_t_s = 812.0;
+  h.status.calibration.store.entries.back().window_end_t_s = 1542.0;
+  EXPECT_TRUE(contains(h.screen(160, 48).text, ". b g k  t 812-1542   1520 m")) << h.screen(160, 48).text;
+  h.status.calibration.store.entries.clear();
+  h.status.calibration.store.history = 0;
+  EXPECT_TRUE(contains(h.screen(160, 48).text, "no calibration accepted yet"));
+}
+
+TEST(TuiViewModel, ForceAcceptSaysItIsNotConvergedAndWhyThenSendsForce) {
+  Harness h;
+  h.play(h.run.first_collecting + 40);  // collecting, gamma still above its threshold
+  handle_key(h.ui, '4', &h.status, h.conn);
+  Shot s = h.screen();
+  EXPECT_TRUE(contains(s.text, "navd refuses Enter until then; F forces an accept (asks first).")) << s.text;
+  EXPECT_TRUE(contains(s.text, "a b g k toggle  Enter accept  F force  x reject")) << s.text;
+  h.ui.accept = {false, false, false, false};
+  handle_key(h.ui, 'g', &h.status, h.conn);
+  handle_key(h.ui, 'F', &h.status, h.conn);
+  ASSERT_EQ(h.ui.confirm, Confirm::force_accept);
+  s = h.screen(100, 30);
+  ASSERT_TRUE(s.frame.overlay);
+  EXPECT_TRUE(contains(s.text, "FORCE the accept of an unconverged calibration?")) << s.text;
+  EXPECT_TRUE(contains(s.text, "NOT CONVERGED (collecting): sigma still above the threshold")) << s.text;
+  const protocol::CalibrationParameter& g = h.status.calibration.parameters[2];
+  EXPECT_TRUE(contains(s.text, "gamma " + verdict_text(g.verdict) + ": sigma " + fixed(g.sigma, 3) + " deg above the threshold " + fixed(g.threshold, 3) + " deg"))
+      << s.text;
+  EXPECT_TRUE(contains(s.text, "only=gamma force=true"));
+  const Action a = handle_key(h.ui, 'y', &h.status, h.conn);
+  EXPECT_EQ(a.kind, Action::Kind::accept);
+  EXPECT_TRUE(a.accept.force);
+  EXPECT_EQ(a.accept.only, (std::array<bool, 4>{false, false, true, false}));
+  // A ticked parameter the manoeuvre did not excite: its reason too. Read-only: nothing asked.
+  handle_key(h.ui, 'a', &h.status, h.conn);
+  handle_key(h.ui, 'F', &h.status, h.conn);
+  EXPECT_TRUE(contains(h.screen(100, 30).text, "alpha not excited: navd keeps the stored value even when forced")) << h.screen(100, 30).text;
+  handle_key(h.ui, 'n', &h.status, h.conn);
+  h.conn.read_only = true;
+  EXPECT_EQ(handle_key(h.ui, 'F', &h.status, h.conn).kind, Action::Kind::none);
+  EXPECT_EQ(h.ui.confirm, Confirm::none);
+  // Enter keeps the plain accept (navd refuses it with its reason while not converged).
+  h.conn.read_only = false;
+  handle_key(h.ui, kKeyEnter, &h.status, h.conn);
+  EXPECT_EQ(h.ui.confirm, Confirm::accept);
+  EXPECT_FALSE(handle_key(h.ui, 'y', &h.status, h.conn).accept.force);
 }
 
 TEST(TuiViewModel, ManoeuvreFollowsTheInstructionAndNeverShowsFullProgressBeforeConvergence) {
@@ -199,6 +284,29 @@ TEST(TuiViewModel, DecisionShowsOldNewSigmaAndDifferenceAndConfirmsExactlyWhatIs
   EXPECT_EQ(a.accept.only, (std::array<bool, 4>{false, false, true, true}));
   EXPECT_FALSE(a.accept.force);
   EXPECT_EQ(h.ui.confirm, Confirm::none);
+}
+
+TEST(TuiViewModel, AfterTheAcceptTheWizardStaysOnTheDecisionWithItsResult) {
+  Harness h;
+  h.play(h.run.lines.size() - 1);
+  ASSERT_EQ(h.ui.step, Step::convergence);
+  h.ui.notice = Notice{"accepted gamma, k (saved to the calibration file)", Style::ok};
+  protocol::Status after = h.status;  // navd after the accept: back to navigate, idle
+  after.calibration.state = "idle";
+  after.calibration.mode = "navigate";
+  h.status = after;
+  follow(h.ui, &h.status);
+  EXPECT_EQ(h.ui.step, Step::decision);
+  const Shot s = h.screen();
+  EXPECT_TRUE(contains(s.text, "accepted gamma, k (saved to the calibration file)")) << s.text;
+  EXPECT_NE(s.frame.panel("stored"), nullptr);
+  // Any other way into idle (never converged) goes to the pre-checks.
+  Harness w;
+  w.play(w.run.first_collecting + 3);
+  protocol::Status aborted = w.status;
+  aborted.calibration.state = "idle";
+  follow(w.ui, &aborted);
+  EXPECT_EQ(w.ui.step, Step::prechecks);
 }
 
 TEST(TuiViewModel, NothingIsSentWithoutConfirmationOrWhenReadOnly) {
@@ -320,6 +428,52 @@ TEST(TuiCanvas, BrailleDotsAndAsciiGlyphsAndGaps) {
   EXPECT_EQ(gg[0][4].glyph, " ");
   EXPECT_EQ(gg[0][0].glyph, "*");
   EXPECT_EQ(gg[0][9].glyph, "*");
+}
+
+// The convergence plots without colour: estimate, sigma edges and threshold differ in dot pattern.
+TEST(TuiCanvas, EstimateSigmaAndThresholdDifferWithoutColour) {
+  auto dots_of = [](Series::Kind kind) {
+    Plot p;
+    p.width = 20;  // 40 dots across
+    p.height = 2;  // 8 dots down
+    p.x_max = 39;
+    p.y_max = 7;
+    p.series.push_back({kind, Style::normal, '*', {{0, 3}, {39, 3}}});  // a level line on dot row 4
+    int dots = 0;
+    std::set<std::string> glyphs;
+    for (const auto& row : rasterize(p, true))
+      for (const Cell& c : row) {
+        if (c.glyph == " ") continue;
+        glyphs.insert(c.glyph);
+        // Count the set dots of each braille cell (its low byte).
+        const unsigned bits = ((static_cast<unsigned char>(c.glyph[1]) & 0x03u) << 6) | (static_cast<unsigned char>(c.glyph[2]) & 0x3Fu);
+        dots += std::popcount(bits);
+      }
+    return std::pair{dots, glyphs};
+  };
+  const auto [bold, bold_glyphs] = dots_of(Series::Kind::bold);
+  const auto [dashed, dashed_glyphs] = dots_of(Series::Kind::dashes);
+  const auto [dotted, dotted_glyphs] = dots_of(Series::Kind::dotted);
+  EXPECT_EQ(bold, 80);    // two rows of 40: the heaviest
+  EXPECT_EQ(dashed, 20);  // 2 on, 2 off
+  EXPECT_EQ(dotted, 10);  // one in 4
+  // And the cells look different, not just hold fewer dots.
+  EXPECT_NE(bold_glyphs, dashed_glyphs);
+  EXPECT_NE(dashed_glyphs, dotted_glyphs);
+  // The convergence plot uses exactly these: threshold dashed, sigma edges dotted, estimate bold.
+  Harness h;
+  h.play(h.run.first_collecting + 40);
+  h.ui.step = Step::convergence;
+  const Shot s = h.screen(80, 24, true);
+  ASSERT_NE(s.frame.panel("convergence"), nullptr);
+  const auto& series = s.frame.panel("convergence")->plots[2].series;
+  ASSERT_EQ(series.size(), 5u);
+  EXPECT_EQ(series[0].kind, Series::Kind::dashes);
+  EXPECT_EQ(series[1].kind, Series::Kind::dashes);
+  EXPECT_EQ(series[2].kind, Series::Kind::dotted);
+  EXPECT_EQ(series[3].kind, Series::Kind::dotted);
+  EXPECT_EQ(series[4].kind, Series::Kind::bold);
+  EXPECT_TRUE(contains(s.text, "bold estimate, dotted ±1σ, dashed threshold")) << s.text;
 }
 
 TEST(TuiPlotStore, RestoresFromHistoryAndExtendsFromTelemetry) {

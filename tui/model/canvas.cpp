@@ -48,13 +48,26 @@ int to_dot(double v, double lo, double hi, int n, bool flip) {
   return flip ? (n - 1) - i : i;
 }
 
-void draw_line(Canvas& c, int x0, int y0, int x1, int y1, int series, bool dashed, int& counter) {
+/// Whether the n-th dot of a line of this kind is drawn.
+bool dot_on(Series::Kind k, int n) {
+  if (k == Series::Kind::dashes) return n % 4 < 2;
+  if (k == Series::Kind::dotted) return n % 4 == 0;
+  return true;
+}
+
+void plot_dot(Canvas& c, int x, int y, int series, Series::Kind k) {
+  c.set(x, y, series);
+  // Bold: the dot below too (one braille row), so the estimate reads as the heaviest line.
+  if (k == Series::Kind::bold && c.sy > 1) c.set(x, y + 1, series);
+}
+
+void draw_line(Canvas& c, int x0, int y0, int x1, int y1, int series, Series::Kind k, int& counter) {
   // Bresenham's line algorithm.
   const int dx = std::abs(x1 - x0), dy = -std::abs(y1 - y0);
   const int stepx = x0 < x1 ? 1 : -1, stepy = y0 < y1 ? 1 : -1;
   int err = dx + dy;
   for (int guard = 0; guard < 100000; ++guard) {
-    if (!dashed || (counter++ % 4) < 2) c.set(x0, y0, series);
+    if (dot_on(k, counter++)) plot_dot(c, x0, y0, series, k);
     if (x0 == x1 && y0 == y1) break;
     const int e2 = 2 * err;
     if (e2 >= dy) { err += dy; x0 += stepx; }
@@ -74,7 +87,6 @@ CellGrid rasterize(const Plot& p, bool utf8) {
   for (std::size_t s = 0; s < p.series.size(); ++s) {
     const Series& series = p.series[s];
     const bool joined = series.kind != Series::Kind::dots;
-    const bool dashed = series.kind == Series::Kind::dashes;
     bool have_prev = false;
     int px = 0, py = 0, counter = 0;
     for (const auto& [x, y] : series.points) {
@@ -84,8 +96,8 @@ CellGrid rasterize(const Plot& p, bool utf8) {
       }
       const int dx = to_dot(x, p.x_min, p.x_max, c.dots_x(), false);
       const int dy = to_dot(y, p.y_min, p.y_max, c.dots_y(), true);
-      if (joined && have_prev) draw_line(c, px, py, dx, dy, static_cast<int>(s), dashed, counter);
-      else c.set(dx, dy, static_cast<int>(s));
+      if (joined && have_prev) draw_line(c, px, py, dx, dy, static_cast<int>(s), series.kind, counter);
+      else plot_dot(c, dx, dy, static_cast<int>(s), series.kind);
       px = dx;
       py = dy;
       have_prev = true;

@@ -29,9 +29,12 @@ struct Line {
   std::string text() const;
 };
 
-/// One data series of a plot; drawn in order, a later series owns the cells it touches.
+/// One data series of a plot; drawn in order, a later series owns the cells it touches. The
+/// kinds differ in their dot pattern, so series stay apart without colour (docs/tui.md).
 struct Series {
-  enum class Kind { line, dots, dashes } kind = Kind::line;  ///< line: joined; dots: points only; dashes: every other dot
+  /// line: joined; dots: points only; dashes: 2 dots on, 2 off; dotted: one dot in 4;
+  /// bold: a joined line two dots thick (braille only; as line in ASCII)
+  enum class Kind { line, dots, dashes, dotted, bold } kind = Kind::line;
   Style style = Style::normal;
   char ascii = '*';  ///< its glyph when braille is not available
   std::vector<std::pair<double, double>> points;  ///< (x, y); a NaN y leaves a gap

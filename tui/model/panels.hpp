@@ -54,8 +54,10 @@ PanelSpec verdict_panel();
 PanelSpec convergence_panel(int columns);
 PanelSpec decision_panel();
 PanelSpec stored_panel();
+PanelSpec history_panel();
 
-/// The text of the accept confirmation: exactly what will be written, and what is kept.
-std::vector<Line> accept_confirmation(const Ctx& ctx, const UiState& ui);
+/// The text of the accept confirmation: exactly what will be written, and what is kept; with
+/// `force`, first that (and why) it is not converged.
+std::vector<Line> accept_confirmation(const Ctx& ctx, const UiState& ui, bool force = false);
 
 }  // namespace navd::tui::detail

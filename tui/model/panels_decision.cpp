@@ -31,7 +31,76 @@ std::string utc_date(std::int64_t unix_s) {
   return buf;
 }
 
+/// "12:05" of an ISO 8601 UTC text ("2026-01-01T12:05:07.250Z"), the text itself otherwise.
+std::string hhmm(const std::string& iso) { return iso.size() >= 16 && iso[10] == 'T' ? iso.substr(11, 5) : iso; }
+
+/// The data window in 11 columns: UTC clock times, or monotonic seconds when UTC was unknown.
+std::string window_text(const protocol::StoreEntry& e) {
+  if (!e.has_window) return "-";
+  if (e.window_start_utc && e.window_end_utc) return hhmm(*e.window_start_utc) + "-" + hhmm(*e.window_end_utc);
+  return "t " + fixed(e.window_start_t_s, 0) + "-" + fixed(e.window_end_t_s, 0);
+}
+
+std::string taken_text(const protocol::StoreEntry& e, bool utf8) {
+  std::string t;
+  for (std::size_t i = 0; i < 4; ++i)
+    t += (i ? " " : "") + (e.parameters[i] ? (utf8 ? param_symbol(i, true) : std::string(1, "abgk"[i])) : std::string("."));
+  return t;
+}
+
+/// A value column of the history table: degrees for the angles, percent for k, no unit.
+std::string value_cell(std::size_t i, double v, bool sign) {
+  const double shown = i == 3 ? v * 100.0 : v;
+  std::string t = fixed(shown, 3);
+  if (sign && std::isfinite(shown) && shown >= 0) t = "+" + t;
+  return pad_left(t, 8);
+}
+
 }  // namespace
+
+PanelSpec history_panel() {
+  return {4, 11, 3, [](const Ctx& ctx, Rect r) {
+            Panel p = make_panel("history", "History (newest first)", r);
+            if (!ctx.s) {
+              p.lines.emplace_back("waiting for telemetry", Style::dim);
+              return p;
+            }
+            const protocol::StoreInfo& st = ctx.s->calibration.store;
+            const bool u = ctx.utf8;
+            if (st.entries.empty()) {
+              p.lines.emplace_back(st.history == 0 ? "no calibration accepted yet" : "navd sends no history entries (older navd)", Style::dim);
+              return p;
+            }
+            // A table that fits 80 columns: when (UTC), what was taken (. = kept), the data
+            // window (UTC, or monotonic seconds), the distance driven, the values; sigma below.
+            auto column = [u](std::size_t i) {
+              if (i == 3) return std::string("k %");
+              return u ? param_symbol(i, true) + "°" : std::string(1, "abg"[i]) + " deg";
+            };
+            p.lines.emplace_back(pad_right("accepted (UTC)", 18) + pad_right("taken", 9) + pad_right("data", 12) + pad_left("dist", 7) +
+                                     pad_left(column(0), 8) + pad_left(column(1), 8) + pad_left(column(2), 8) + pad_left(column(3), 8),
+                                 Style::dim);
+            for (auto it = st.entries.rbegin(); it != st.entries.rend() && static_cast<int>(p.lines.size()) + 2 <= inner_h(r); ++it) {
+              const protocol::StoreEntry& e = *it;
+              Line row;
+              row.add(pad_right(e.accepted_unix_s > 0 ? utc_date(e.accepted_unix_s).substr(0, 16) : std::string("date unknown"), 18));
+              row.add(pad_right(taken_text(e, u), 9), Style::title);
+              row.add(pad_right(window_text(e), 12) + pad_left(e.has_manoeuvre ? fixed(e.distance_m, 0) + " m" : std::string("-"), 7));
+              Line sig(pad_right(e.source == "accept" ? "" : "  (" + e.source + ")", 30) + pad_left(sigma_sign(u), 16));
+              for (std::size_t i = 0; i < 4; ++i) {
+                const double v = i < 3 ? e.calibration.misalignment_deg[i] : e.calibration.scale_factor;
+                const double sg = i < 3 ? e.sigma.misalignment_deg[i] : e.sigma.scale_factor;
+                row.add(value_cell(i, v, true), e.parameters[i] ? Style::normal : Style::dim);
+                sig.add(value_cell(i, sg, false), Style::dim);
+              }
+              p.lines.push_back(row);
+              p.lines.push_back(sig);
+            }
+            if (st.history > st.entries.size())
+              p.lines.emplace_back(std::to_string(st.history - st.entries.size()) + " older in navd's calibration file", Style::dim);
+            return p;
+          }};
+}
 
 PanelSpec decision_panel() {
   return {10, 11, 0, [](const Ctx& ctx, Rect r) {
@@ -55,8 +124,10 @@ PanelSpec decision_panel() {
             p.lines.emplace_back(pad_right("accept", 7) + pad_right("param", 6) + pad_left("stored", vw) + pad_left(sigma_sign(u), sw) +
                                      pad_left("new", vw) + pad_left(sigma_sign(u), sw) + pad_left("diff", vw) + " unit  verdict",
                                  Style::dim);
+            // Outside a calibration the parameters are not an estimate: no "new" column then.
+            const bool running = s.calibration.mode == "calibrate";
             for (std::size_t i = 0; i < 4; ++i) {
-              const protocol::CalibrationParameter* q = param(s, i);
+              const protocol::CalibrationParameter* q = running ? param(s, i) : nullptr;
               const double old_v = stored_value(s.calibration.stored, i), old_s = stored_value(s.calibration.stored_sigma, i);
               const double new_v = q ? q->estimate : protocol::kUnknown, new_s = q ? q->sigma : protocol::kUnknown;
               Line l;
@@ -72,9 +143,11 @@ PanelSpec decision_panel() {
             p.lines.emplace_back("");
             const std::string& st = s.calibration.state;
             if (st == "converged") p.lines.emplace_back("Converged. Tick what to keep (a b g k), Enter to accept, x to reject.", Style::ok);
-            else
-              p.lines.emplace_back("Not converged (" + reason_text(s.calibration.reason) + "): navd refuses an accept of an unconverged parameter.",
-                                   Style::warn);
+            else if (st == "idle") p.lines.emplace_back("No calibration running: s starts one.", Style::dim);
+            else {
+              p.lines.emplace_back("Not converged: " + reason_text(s.calibration.reason) + ".", Style::warn);
+              p.lines.emplace_back("navd refuses Enter until then; F forces an accept (asks first).", Style::warn);
+            }
             if (ctx.in.conn.read_only) p.lines.emplace_back("read-only: " + ctx.in.conn.read_only_reason, Style::warn);
             if (ui.notice) p.lines.emplace_back(ui.notice->text, ui.notice->style);
             return p;
@@ -111,9 +184,38 @@ PanelSpec stored_panel() {
           }};
 }
 
-std::vector<Line> accept_confirmation(const Ctx& ctx, const UiState& ui) {
+std::vector<Line> force_reasons(const Ctx& ctx, const UiState& ui) {
   std::vector<Line> out;
   if (!ctx.s) return out;
+  const protocol::Status& s = *ctx.s;
+  const bool u = ctx.utf8;
+  const protocol::CalibrationInfo& c = s.calibration;
+  if (c.state != "converged")
+    out.emplace_back("NOT CONVERGED (" + c.state + "): " + reason_text(c.reason), Style::bad);
+  else
+    out.emplace_back("Converged, but not every ticked parameter is good:", Style::bad);
+  // Per ticked parameter that navd would refuse without force: its verdict and why.
+  for (std::size_t i = 0; i < 4; ++i) {
+    const protocol::CalibrationParameter* q = param(s, i);
+    if (!ui.accept[i] || !q || (q->verdict == "good" && !q->excluded && q->required)) continue;
+    std::string why;
+    // The core keeps an unexcited parameter's stored value even when forced (nav/calibration_manager.hpp).
+    if (!q->required) why = "navd keeps the stored value even when forced (the manoeuvre did not excite it)";
+    else if (q->excluded || q->verdict == "insufficient_excitation") why = "not excited by the manoeuvre: the data say little about it";
+    else if (std::isfinite(q->sigma) && std::isfinite(q->threshold) && q->sigma > q->threshold)
+      why = sigma_sign(u) + " " + param_value(i, q->sigma, u) + " above the threshold " + param_value(i, q->threshold, u);
+    else why = "estimate not stable yet (spread " + param_value(i, q->spread, u) + ")";
+    out.emplace_back("  " + pad_right(param_symbol(i, u), 6) + verdict_text(q->verdict) + ": " + why, Style::warn);
+  }
+  out.emplace_back("Forcing stores the others as they are; the next calibration can replace them.");
+  out.emplace_back("");
+  return out;
+}
+
+std::vector<Line> accept_confirmation(const Ctx& ctx, const UiState& ui, bool force) {
+  std::vector<Line> out;
+  if (!ctx.s) return out;
+  if (force) out = force_reasons(ctx, ui);
   const protocol::Status& s = *ctx.s;
   const bool u = ctx.utf8;
   out.emplace_back("This writes to navd's stored calibration file:");
@@ -131,7 +233,7 @@ std::vector<Line> accept_confirmation(const Ctx& ctx, const UiState& ui) {
   std::string names;
   for (std::size_t i = 0; i < 4; ++i)
     if (ui.accept[i]) names += (names.empty() ? "" : ",") + std::string(protocol::kParameterNames[i]);
-  out.emplace_back("Request: calibration.accept only=" + names, Style::dim);
+  out.emplace_back("Request: calibration.accept only=" + names + (force ? " force=true" : ""), Style::dim);
   return out;
 }
 

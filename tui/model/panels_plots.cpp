@@ -96,8 +96,8 @@ PanelSpec track_panel() {
 
 PanelSpec convergence_panel(int columns) {
   return {10, -1, 1, [columns](const Ctx& ctx, Rect r) {
-            Panel p = make_panel("convergence", "Convergence: estimate " + plus_minus(ctx.utf8) + "1" + sigma_sign(ctx.utf8) +
-                                                    " vs time, dashes = threshold", r);
+            Panel p = make_panel("convergence", "Convergence vs time: bold estimate, dotted " + plus_minus(ctx.utf8) + "1" +
+                                                    sigma_sign(ctx.utf8) + ", dashed threshold", r);
             const int ncol = std::clamp(columns, 1, 2);
             const int nrow = 4 / ncol;
             const int cell_w = inner_w(r) / ncol, cell_h = inner_h(r) / nrow;
@@ -137,8 +137,10 @@ PanelSpec convergence_panel(int columns) {
               plot.x_max = t_end;
               plot.y_top_label = fixed(plot.y_max, 3);
               plot.y_bottom_label = fixed(plot.y_min, 3);
-              Series lo{Series::Kind::line, Style::dim, ':', {}}, hi{Series::Kind::line, Style::dim, ':', {}};
-              Series mid{Series::Kind::line, Style::ok, '*', {}};
+              // Told apart by pattern as well as colour: the estimate bold, its sigma edges dotted,
+              // the threshold dashed (ASCII: * : -).
+              Series lo{Series::Kind::dotted, Style::dim, ':', {}}, hi{Series::Kind::dotted, Style::dim, ':', {}};
+              Series mid{Series::Kind::bold, Style::ok, '*', {}};
               for (const ParamPoint& q : pts) {
                 const double t = q.t_s - t0;
                 mid.points.emplace_back(t, q.estimate * scale);

@@ -100,13 +100,17 @@ PanelSpec prechecks_panel() {
 
             const protocol::SensorStatus* d = sensor(s, "dvl");
             const protocol::AidingStatus* da = aiding(s, "dvl");
-            const bool lock = d && !d->stale && why != "no_bottom_lock" && (!da || da->status == "accepted");
+            const bool dvl_says_lock = !d || d->altitude_m < 0.0 || d->bottom_lock;
+            const bool lock = d && !d->stale && why != "no_bottom_lock" && dvl_says_lock && (!da || da->status == "accepted");
             std::string dtext;
+            // The DVL's own altitude report (navd passes it on; unknown from older navd).
+            const std::string altitude = d && d->altitude_m >= 0.0 ? "altitude " + fixed(d->altitude_m, 1) + " m" : "";
             if (!d) dtext = "no DVL configured";
             else if (d->stale) dtext = "no DVL data (" + d->name + " " + d->state + ")";
-            else if (why == "no_bottom_lock") dtext = reason_text(why);
-            else if (da && da->status != "accepted") dtext = "last DVL velocity " + da->status;
-            else dtext = "bottom lock, " + d->name + " " + fixed(d->rate_hz, 1) + " Hz";
+            else if (why == "no_bottom_lock" || (d->altitude_m >= 0.0 && !d->bottom_lock))
+              dtext = reason_text("no_bottom_lock") + (altitude.empty() ? std::string() : " (" + altitude + ")");
+            else if (da && da->status != "accepted") dtext = "last DVL velocity " + da->status + (altitude.empty() ? "" : ", " + altitude);
+            else dtext = "bottom lock, " + (altitude.empty() ? std::string() : altitude + ", ") + d->name + " " + fixed(d->rate_hz, 1) + " Hz";
             p.lines.push_back(check(lock, "DVL bottom lock", dtext));
 
             const bool moving = std::isfinite(s.speed_mps) && s.speed_mps >= kMinUnderWaySpeed_mps &&
@@ -134,6 +138,8 @@ PanelSpec prechecks_panel() {
               p.lines.emplace_back("navd starts collecting by itself as soon as these are ok.", Style::title);
             else if (state == "collecting") p.lines.emplace_back("Collecting: see step 2 (manoeuvre).", Style::ok);
             else if (state == "converged") p.lines.emplace_back("Converged: see step 3 and decide in step 4.", Style::ok);
+            // The answer to the pilot's last command (s starts from here).
+            if (ctx.in.ui->notice) p.lines.emplace_back(ctx.in.ui->notice->text, ctx.in.ui->notice->style);
             return p;
           }};
 }

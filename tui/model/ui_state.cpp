@@ -28,10 +28,13 @@ void follow(UiState& ui, const protocol::Status* status) {
   }
   if (!ui.accept_touched) ui.accept = default_accept(c);
   if (c.state != ui.followed_state) {
+    // Converged -> idle is an accept or reject: stay on the decision, where its result, the
+    // stored calibration and the history are.
+    const bool decided = ui.followed_state == "converged" && c.state == "idle";
     ui.followed_state = c.state;
-    ui.step = step_for_state(c.state);
+    ui.step = decided ? Step::decision : step_for_state(c.state);
     // A confirmation was for what the pilot saw; the calibration moved on underneath it.
-    if (ui.confirm == Confirm::accept) {
+    if (ui.confirm == Confirm::accept || ui.confirm == Confirm::force_accept) {
       ui.confirm = Confirm::none;
       ui.notice = Notice{"calibration state changed: confirm again", Style::warn};
     }
@@ -57,8 +60,10 @@ Action confirmed(UiState& ui) {
   Action a;
   switch (ui.confirm) {
     case Confirm::accept:
+    case Confirm::force_accept:
       a.kind = Action::Kind::accept;
       a.accept.only = ui.accept;
+      a.accept.force = ui.confirm == Confirm::force_accept;
       break;
     case Confirm::reject: a.kind = Action::Kind::reject; break;
     case Confirm::restart: a.kind = Action::Kind::restart; break;
@@ -116,7 +121,7 @@ Action handle_key(UiState& ui, int key, const protocol::Status* status, const Co
     case 'g': toggle(ui, 2); return {};
     case 'k': toggle(ui, 3); return {};
     case 'x': return ask(ui, Confirm::reject, conn);
-    case kKeyEnter: case '\r':
+    case kKeyEnter: case '\r': case 'F': {
       if (!status || status->calibration.parameters.empty()) {
         ui.notice = Notice{"no calibration estimate to accept yet", Style::warn};
         return {};
@@ -125,7 +130,9 @@ Action handle_key(UiState& ui, int key, const protocol::Status* status, const Co
         ui.notice = Notice{"select at least one parameter to accept (keys a b g k)", Style::warn};
         return {};
       }
-      return ask(ui, Confirm::accept, conn);
+      // F: navd's force flag, accepted although not converged; its confirmation says why not.
+      return ask(ui, key == 'F' ? Confirm::force_accept : Confirm::accept, conn);
+    }
     default: return {};
   }
 }

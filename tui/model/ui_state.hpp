@@ -15,7 +15,7 @@ namespace navd::tui {
 
 enum class Screen { overview, wizard };
 enum class Step { prechecks = 1, manoeuvre = 2, convergence = 3, decision = 4 };
-enum class Confirm { none, accept, reject, restart };
+enum class Confirm { none, accept, force_accept, reject, restart };
 
 /// Keys the model understands; printable keys are their character.
 inline constexpr int kKeyLeft = 0x1001;

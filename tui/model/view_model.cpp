@@ -116,16 +116,19 @@ Line keys(const Ctx& ctx) {
     key("n", "cancel");
     return k;
   }
+  // The decision's own keys first, so they fit 80 columns.
+  const bool decision = ui.screen == Screen::wizard && ui.step == Step::decision;
+  if (decision) {
+    key("a b g k", "toggle");
+    key("Enter", "accept");
+    key("F", "force");
+    key("x", "reject");
+  }
   key("q", "quit");
   key("?", "help");
   key(ui.screen == Screen::overview ? "w" : "o", ui.screen == Screen::overview ? "wizard" : "overview");
   key(ctx.utf8 ? "1-4 ←→" : "1-4 </>", "step");
-  if (ui.screen == Screen::wizard && ui.step == Step::decision) {
-    key("a b g k", "toggle");
-    key("Enter", "accept");
-    key("x", "reject");
-  }
-  key("s", "restart cal");
+  key("s", decision ? "restart" : "restart cal");
   if (replay) key("space n", "pause/step");
   return k;
 }
@@ -141,6 +144,7 @@ Overlay help(const Ctx& ctx) {
   o.lines.emplace_back(pad_right(arrows, 9) + "previous / next wizard step");
   for (const char* l : {"a b g k  (decision) accept toggle for alpha, beta, gamma, k",
                         "Enter    (decision) accept the ticked parameters: asks to confirm",
+                        "F        (decision) force the accept although not converged: asks to confirm, saying why not",
                         "x        (decision) reject: restore the stored calibration: asks to confirm",
                         "s        restart the calibration from the prior: asks to confirm",
                         "space n  (replay) pause / one record forward",
@@ -160,6 +164,10 @@ Overlay confirmation(const Ctx& ctx) {
     case Confirm::accept:
       o.title = "Accept the calibration?";
       o.lines = accept_confirmation(ctx, ui);
+      break;
+    case Confirm::force_accept:
+      o.title = "FORCE the accept of an unconverged calibration?";
+      o.lines = accept_confirmation(ctx, ui, true);
       break;
     case Confirm::reject:
       o.title = "Reject the calibration?";
@@ -203,6 +211,7 @@ std::vector<Panel> wizard(const Ctx& ctx, Rect area) {
       left.push_back(decision_panel());
       left.push_back(stored_panel());
       if (wide) right.push_back(convergence_panel(1));
+      (wide ? right : left).push_back(history_panel());
       break;
   }
   if (right.empty()) return stack(ctx, left, area);

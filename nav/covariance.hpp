@@ -1,0 +1,48 @@
+// Covariance propagation that uses the transition's block structure (docs/navigation.md,
+// "Covariance propagation cost"). Only the 15 INS states (position, velocity, attitude, gyro and
+// accelerometer bias) are coupled by F; every other state (DVL calibration, GNSS error, DVL time
+// offset, DVL bias, lever arm) is a random constant or a first-order Gauss-Markov process on its
+// own, so its transition is the scalar exp(-T/tau) (1 for a constant). Phi is therefore
+// block-diagonal: a dense 15x15 block accumulated every IMU sample and a diagonal formed
+// analytically when P is formed.
+#pragma once
+#include "nav/error_model.hpp"
+#include "nav/state_index.hpp"
+
+namespace nav {
+
+class CovariancePropagator {
+ public:
+  /// The decays of the uncoupled states (-1/tau, 0 for a constant), taken from the taus.
+  explicit CovariancePropagator(const ErrorModelTaus& taus);
+
+  /// Phi <- Phi + F Phi dt on the coupled block (the uncoupled diagonal needs only the elapsed time).
+  void accumulate(const ErrorModelBlocks& blocks, double dt_s);
+  /// Time accumulated since the last form().
+  double elapsed_s() const { return elapsed_s_; }
+  /// P <- Phi (P + Qc T/2) Phi^T + Qc T/2 (trapezoidal Q_d, Qc diagonal), symmetric by
+  /// construction; then Phi <- I. Nothing to do when no time has elapsed.
+  void form(StateMat& P, const StateVec& qc);
+  void restart();
+
+ private:
+  static constexpr int kUncoupled = sx::kN - kCoupledStates;
+  CoupledMat phi_;
+  CoupledMat scratch_;
+  Eigen::Matrix<double, kUncoupled, 1> decay_;  ///< -1/tau per uncoupled state
+  double elapsed_s_ = 0.0;
+};
+
+/// Joseph-form update for any gain K (the masked Schmidt gain too):
+///   P <- (I - K H) P (I - K H)^T + K R K^T = P - PHt K^T - K PHt^T + K S K^T = P + X K^T + K X^T
+/// with PHt = P H^T, S = H P H^T + R, X = K S / 2 - PHt: the same matrix up to rounding, in
+/// O(N^2 M) instead of two dense N^3 products, and symmetric by construction.
+template <int M>
+void joseph_update(StateMat& P, const Eigen::Matrix<double, sx::kN, M>& K, const Eigen::Matrix<double, sx::kN, M>& PHt,
+                   const Eigen::Matrix<double, M, M>& S) {
+  const Eigen::Matrix<double, sx::kN, M> X = 0.5 * K * S - PHt;
+  const StateMat XKt = X.lazyProduct(K.transpose());
+  P += XKt + XKt.transpose();
+}
+
+}  // namespace nav

@@ -1,0 +1,353 @@
+// The emulator's fault injection (sim/emulate/control_command.hpp): the control grammar, the pty
+// that hangs up and comes back at the same link, the DVL server that stops and listens again on
+// its port, and, through DIR/control of a running `navsim emulate`, all three faults end to end
+// (a lost bottom lock read back as velocity_valid false in the Water Linked reports).
+#include <gtest/gtest.h>
+
+#include <arpa/inet.h>
+#include <fcntl.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <signal.h>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <termios.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "daemon/config/config_loader.hpp"
+#include "drivers/dvl/wl_json.hpp"
+#include "sim/emulate/control_command.hpp"
+#include "sim/emulate/dvl_tcp_server.hpp"
+#include "sim/emulate/pty_port.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+using namespace std::chrono_literals;
+using sim::emulate::ControlCommand;
+using sim::emulate::FaultKind;
+using sim::emulate::Stream;
+
+std::string temp_dir() {
+  std::string t = (fs::temp_directory_path() / "emulate_faults_test.XXXXXX").string();
+  if (!::mkdtemp(t.data())) return {};
+  return t;
+}
+
+struct TempDir {
+  std::string path = temp_dir();
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+bool wait_until(const std::function<bool()>& pred, std::chrono::milliseconds timeout) {
+  const auto end = Clock::now() + timeout;
+  while (Clock::now() < end) {
+    if (pred()) return true;
+    std::this_thread::sleep_for(10ms);
+  }
+  return pred();
+}
+
+int open_tty(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
+  if (fd >= 0) {
+    termios t{};
+    if (::tcgetattr(fd, &t) == 0) {
+      ::cfmakeraw(&t);
+      ::tcsetattr(fd, TCSANOW, &t);
+    }
+  }
+  return fd;
+}
+
+int connect_tcp(std::uint16_t port) {
+  const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  sockaddr_in a{};
+  a.sin_family = AF_INET;
+  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  a.sin_port = htons(port);
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
+    ::close(fd);
+    return -1;
+  }
+  return fd;
+}
+
+/// What arrives on fd within `wall`; stops at end-of-file or an error (*ended says which).
+std::string read_for(int fd, std::chrono::milliseconds wall, bool* ended = nullptr) {
+  std::string got;
+  if (ended) *ended = false;
+  const auto end = Clock::now() + wall;
+  while (Clock::now() < end) {
+    pollfd p{fd, POLLIN, 0};
+    if (::poll(&p, 1, 20) <= 0) continue;
+    char buf[4096];
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n > 0) {
+      got.append(buf, static_cast<std::size_t>(n));
+    } else if (n == 0 || (errno != EAGAIN && errno != EINTR)) {
+      if (ended) *ended = true;
+      break;
+    }
+  }
+  return got;
+}
+
+// ---- the grammar -------------------------------------------------------------------------------
+
+ControlCommand ok(const std::string& line) {
+  const auto r = sim::emulate::parse_control_command(line);
+  if (const auto* why = std::get_if<std::string>(&r)) ADD_FAILURE() << line << ": " << *why;
+  return std::holds_alternative<ControlCommand>(r) ? std::get<ControlCommand>(r) : ControlCommand{};
+}
+
+std::string refused(const std::string& line) {
+  const auto r = sim::emulate::parse_control_command(line);
+  EXPECT_TRUE(std::holds_alternative<std::string>(r)) << line;
+  return std::holds_alternative<std::string>(r) ? std::get<std::string>(r) : "";
+}
+
+TEST(EmulateControlCommand, ParsesEveryFault) {
+  ControlCommand c = ok("garbage gnss 400");
+  EXPECT_EQ(c.kind, FaultKind::garbage);
+  EXPECT_EQ(c.stream, Stream::gnss);
+  EXPECT_EQ(c.count, 400u);
+  c = ok("  close imu 2.5 ");
+  EXPECT_EQ(c.kind, FaultKind::close);
+  EXPECT_EQ(c.stream, Stream::imu);
+  EXPECT_DOUBLE_EQ(c.duration_s, 2.5);
+  c = ok("close dvl 10");
+  EXPECT_EQ(c.kind, FaultKind::close);
+  EXPECT_EQ(c.stream, Stream::dvl);
+  EXPECT_DOUBLE_EQ(c.duration_s, 10.0);
+  c = ok("lock-loss dvl 60");
+  EXPECT_EQ(c.kind, FaultKind::lock_loss);
+  EXPECT_DOUBLE_EQ(c.duration_s, 60.0);
+}
+
+TEST(EmulateControlCommand, RefusesBadLinesWithAReason) {
+  EXPECT_NE(refused("").find("expected"), std::string::npos);
+  EXPECT_NE(refused("explode imu 3").find("unknown command 'explode'"), std::string::npos);
+  EXPECT_NE(refused("close usbl 3").find("unknown stream 'usbl'"), std::string::npos);
+  EXPECT_NE(refused("lock-loss imu 3").find("dvl only"), std::string::npos);
+  for (const char* bad : {"close imu 0", "close imu -1", "close imu nan", "close imu inf", "close imu 2s",
+                          "close imu 1e9"})
+    EXPECT_NE(refused(bad).find("duration"), std::string::npos) << bad;
+  for (const char* bad : {"garbage imu 0", "garbage imu -3", "garbage imu 1.5", "garbage imu 99999999999"})
+    EXPECT_NE(refused(bad).find("garbage count"), std::string::npos) << bad;
+  refused("close imu 2 now");
+}
+
+// ---- the parts, in process ---------------------------------------------------------------------
+
+TEST(EmulatePtyPort, HangUpEndsTheReadersStreamAndReopenServesTheSameLink) {
+  TempDir dir;
+  ASSERT_FALSE(dir.path.empty());
+  const std::string link = dir.path + "/imu";
+  sim::emulate::PtyPort port(link);
+  const int reader = open_tty(link);
+  ASSERT_GE(reader, 0);
+  port.write("before\n");
+  EXPECT_EQ(read_for(reader, 300ms), "before\n");
+
+  port.hang_up();
+  EXPECT_FALSE(port.is_open());
+  bool ended = false;
+  read_for(reader, 2000ms, &ended);
+  EXPECT_TRUE(ended) << "the reader of a hung-up pty sees EIO or end-of-file";
+  ::close(reader);
+  EXPECT_FALSE(fs::exists(fs::symlink_status(link)));
+  EXPECT_LT(open_tty(link), 0);  // nothing to open while the cable is out
+  const std::uint64_t unread = port.bytes_discarded_unread();
+  port.write("lost\n");
+  EXPECT_EQ(port.bytes_discarded_unread(), unread + 5);
+
+  ASSERT_TRUE(port.reopen());
+  EXPECT_EQ(port.reopens(), 1u);
+  ASSERT_TRUE(fs::is_symlink(link));
+  const int again = open_tty(link);
+  ASSERT_GE(again, 0);
+  port.service();
+  port.write("after\n");
+  EXPECT_EQ(read_for(again, 300ms), "after\n");  // fresh data only, nothing from the closed time
+  ::close(again);
+}
+
+TEST(EmulateDvlTcpServer, StopClosesClientsAndRestartListensOnTheSamePort) {
+  sim::emulate::DvlTcpServer server(0);
+  const std::uint16_t port = server.port();
+  const int client = connect_tcp(port);
+  ASSERT_GE(client, 0);
+  ASSERT_TRUE(wait_until([&] { server.service(); return server.clients() == 1; }, 2s));
+  server.broadcast("one\n");
+  EXPECT_EQ(read_for(client, 300ms), "one\n");
+
+  server.stop();
+  EXPECT_FALSE(server.listening());
+  EXPECT_EQ(server.clients(), 0u);
+  bool ended = false;
+  read_for(client, 2000ms, &ended);
+  EXPECT_TRUE(ended) << "the client sees the connection closed";
+  ::close(client);
+  EXPECT_LT(connect_tcp(port), 0);  // refused while the DVL is off
+  server.service();                 // harmless while stopped
+  server.broadcast("nobody\n");
+
+  ASSERT_EQ(server.restart(), "");
+  EXPECT_EQ(server.port(), port);
+  EXPECT_EQ(server.restarts(), 1u);
+  const int again = connect_tcp(port);
+  ASSERT_GE(again, 0);
+  ASSERT_TRUE(wait_until([&] { server.service(); return server.clients() == 1; }, 2s));
+  server.broadcast("two\n");
+  EXPECT_EQ(read_for(again, 300ms), "two\n");
+  ::close(again);
+}
+
+TEST(EmulateDvlTcpServer, RestartOnATakenPortSaysWhyAndStaysStopped) {
+  sim::emulate::DvlTcpServer server(0);
+  const std::uint16_t port = server.port();
+  server.stop();
+  sim::emulate::DvlTcpServer squatter(port);  // someone else took the port meanwhile
+  const std::string why = server.restart();
+  EXPECT_FALSE(why.empty());
+  EXPECT_FALSE(server.listening());
+  EXPECT_EQ(server.restarts(), 0u);
+}
+
+// ---- through DIR/control of a running emulator ---------------------------------------------------
+
+constexpr double kSpeed = 10.0;
+
+class EmulateFaultProcess : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    ASSERT_FALSE(dir_.path.empty());
+    pid_ = ::fork();
+    if (pid_ == 0) {
+      const int e = ::open((dir_.path + "/emulate.stderr").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      if (e >= 0) ::dup2(e, 2);
+      const int o = ::open("/dev/null", O_WRONLY);
+      if (o >= 0) ::dup2(o, 1);
+      std::vector<std::string> args = {NAVSIM_EXE,  "emulate",    "--trajectory", "traj03", "--speed", "10",
+                                       "--moored-s", "5",         "--run-dir",    dir_.path, "--dvl-port", "0",
+                                       "--nmea-port", "0",        "--pps-port",   "0"};
+      std::vector<char*> argv;
+      for (std::string& a : args) argv.push_back(a.data());
+      argv.push_back(nullptr);
+      ::execv(argv[0], argv.data());
+      ::_exit(127);
+    }
+    ASSERT_GT(pid_, 0);
+    ASSERT_TRUE(wait_until([&] { return fs::exists(dir_.path + "/navd.toml"); }, 120s)) << stderr_text();
+    const navd::ConfigResult r = navd::load_config(dir_.path + "/navd.toml");
+    ASSERT_TRUE(r.config.has_value());
+    for (const navd::SensorOptions& s : r.config->sensors)
+      if (s.kind == navd::SensorKind::dvl) dvl_port_ = s.transport.port;
+    ASSERT_NE(dvl_port_, 0);
+  }
+  void TearDown() override {
+    if (pid_ > 0) {
+      ::kill(pid_, SIGKILL);
+      int st = 0;
+      ::waitpid(pid_, &st, 0);
+    }
+  }
+  void command(const std::string& line) {
+    std::ofstream f(dir_.path + "/control");
+    f << line << "\n" << std::flush;
+  }
+  std::string stderr_text() const {
+    std::ifstream f(dir_.path + "/emulate.stderr");
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return ss.str();
+  }
+  TempDir dir_;
+  pid_t pid_ = -1;
+  std::uint16_t dvl_port_ = 0;
+};
+
+TEST_F(EmulateFaultProcess, LockLossReportsInvalidVelocityThenValidAgain) {
+  const int dvl = connect_tcp(dvl_port_);
+  ASSERT_GE(dvl, 0);
+  read_for(dvl, 500ms);  // playing
+  command("lock-loss dvl 4");  // 4 simulated s = 0.4 s wall: 8 reports at 2 Hz
+  const std::string text = read_for(dvl, 2500ms);  // 25 simulated s: before, during and after
+  ::close(dvl);
+  drivers::dvl::WlJsonParser wp;
+  std::vector<bool> valid;
+  std::vector<double> speed;
+  const std::vector<std::uint8_t> bytes(text.begin(), text.end());
+  wp.feed({bytes, 0}, [&](const drivers::dvl::WlMessage& m, std::string_view) {
+    if (const auto* v = std::get_if<drivers::dvl::WlVelocity>(&m)) {
+      valid.push_back(v->velocity_valid);
+      speed.push_back(std::hypot(v->velocity_mps[0], v->velocity_mps[1], v->velocity_mps[2]));
+    }
+  });
+  // One run of invalid reports (the lost lock), valid ones after it; the default scenario has no
+  // other bottom-lock loss in these seconds.
+  std::size_t first = valid.size(), last = 0, invalid = 0;
+  for (std::size_t i = 0; i < valid.size(); ++i)
+    if (!valid[i]) {
+      first = std::min(first, i);
+      last = i;
+      ++invalid;
+      EXPECT_EQ(speed[i], 0.0);
+    }
+  ASSERT_GT(invalid, 0u) << stderr_text();
+  EXPECT_EQ(last - first + 1, invalid) << "one contiguous loss";
+  EXPECT_GE(invalid, 7u);  // 4 s at 2 Hz = 8 pings, +-1 at the edges
+  EXPECT_LE(invalid, 9u);
+  EXPECT_GT(valid.size() - 1 - last, 10u) << "valid again after it";
+}
+
+TEST_F(EmulateFaultProcess, ImuPtyHangsUpAndComesBackAtTheSameLink) {
+  const std::string link = dir_.path + "/imu";
+  const int reader = open_tty(link);
+  ASSERT_GE(reader, 0);
+  EXPECT_FALSE(read_for(reader, 300ms).empty());
+  command("close imu 20");  // 2 s wall
+  bool ended = false;
+  read_for(reader, 3000ms, &ended);
+  EXPECT_TRUE(ended) << stderr_text();
+  ::close(reader);
+  EXPECT_FALSE(fs::exists(fs::symlink_status(link)));
+  ASSERT_TRUE(wait_until([&] { return fs::is_symlink(link); }, 10s)) << stderr_text();
+  const int again = open_tty(link);
+  ASSERT_GE(again, 0);
+  EXPECT_GT(read_for(again, 500ms).size(), 100u);  // 100 Hz x 10 x 0.5 s of 36-byte frames, on a loaded machine
+  ::close(again);
+  EXPECT_NE(stderr_text().find("back at t ="), std::string::npos);
+}
+
+TEST_F(EmulateFaultProcess, DvlServerStopsAndListensAgainOnItsPort) {
+  const int client = connect_tcp(dvl_port_);
+  ASSERT_GE(client, 0);
+  EXPECT_FALSE(read_for(client, 500ms).empty());
+  command("close dvl 20");  // 2 s wall
+  bool ended = false;
+  read_for(client, 3000ms, &ended);
+  EXPECT_TRUE(ended) << stderr_text();
+  ::close(client);
+  int again = -1;
+  ASSERT_TRUE(wait_until([&] { return (again = connect_tcp(dvl_port_)) >= 0; }, 10s)) << stderr_text();
+  EXPECT_NE(read_for(again, 1000ms).find("\"velocity\""), std::string::npos);
+  ::close(again);
+}
+
+}  // namespace

@@ -14,6 +14,9 @@ constexpr double kDisabledStateVariance = 1e-6;
 // 1 us: a time offset that is not estimated adds nothing measurable to S.
 constexpr double kDisabledTimeOffsetVariance = 1e-12;
 constexpr double kRateLowPass_s = 0.05;
+// An interval this many times the usual one is an outage, not sampling jitter (the daemon's
+// clock model calls a gap at the same factor, ClockOptions::imu_gap_factor).
+constexpr double kImuGapFactor = 1.5;
 
 bool finite(const Vec3& v) { return v.allFinite(); }
 /// The state moved by dt (|dt| <= half an IMU interval) with its stored rates: a time of
@@ -99,12 +102,31 @@ StepStatus EskfCore::propagate(const ImuSample& s) {
   if (check_imu_sample(s) != ImuSampleFault::None) return StepStatus::RejectedInvalid;
   if (initialised_ && s.t <= current_.nav.t) return StepStatus::RejectedTimeOrder;
 
-  const double dt = s.dt_s;
+  // Samples lost that nobody held (the increments span less than the time since the previous
+  // sample): hold this sample's rate across the whole span, so that the motion and the
+  // process noise cover the time that passed.
+  double dt = s.dt_s;
+  Vec3 dtheta = s.dtheta_b_rad, dvel = s.dvel_b_mps;
+  if (initialised_) {
+    const double span_s = seconds_between(current_.nav.t, s.t);
+    if (span_s > kImuGapFactor * dt) {
+      const double scale = span_s / dt;
+      dtheta *= scale;
+      dvel *= scale;
+      dt = span_s;
+    }
+  }
+  // A sample spanning several intervals is a hold across an outage: count the time it held.
+  double held_s = 0.0;
+  if (typical_dt_s_ > 0.0 && dt > kImuGapFactor * typical_dt_s_)
+    held_s = dt - typical_dt_s_;
+  else
+    typical_dt_s_ = dt;
   const NavState before = ins_.state();
   Increments inc;
   inc.dt_s = dt;
-  inc.dtheta_b_rad = s.dtheta_b_rad - current_.gyro_bias_radps * dt;
-  inc.dvel_b_mps = s.dvel_b_mps - current_.accel_bias_mps2 * dt;
+  inc.dtheta_b_rad = dtheta - current_.gyro_bias_radps * dt;
+  inc.dvel_b_mps = dvel - current_.accel_bias_mps2 * dt;
   ins_.step(s.t, inc);
   const NavState& after = ins_.state();
   if (!finite(after.v_n_mps) || !after.q_n_b.coeffs().allFinite() || !std::isfinite(after.position.lat_rad) ||
@@ -119,7 +141,7 @@ StepStatus EskfCore::propagate(const ImuSample& s) {
   // Hz) that a steep short sea turns into a scale-factor error (4e-4 at Hs 1 m, Tp 3 s). The
   // quadratic whose averages over the last three intervals match them gives
   //   w(t) = (11 a0 - 7 a1 + 2 a2) / 6 + O(dt^3 w''')   (a0 newest; equal intervals assumed).
-  const Vec3 avg_rate = s.dtheta_b_rad / dt;
+  const Vec3 avg_rate = dtheta / dt;
   if (rate_samples_ >= 2) {
     current_.gyro_raw_radps = (11.0 * avg_rate - 7.0 * prev_avg_rate_ + 2.0 * prev2_avg_rate_) / 6.0;
   } else if (rate_samples_ == 1) {
@@ -158,7 +180,14 @@ StepStatus EskfCore::propagate(const ImuSample& s) {
   const ErrorModelPoint point{after.position, after.v_n_mps, after.q_n_b.toRotationMatrix(), ins_.specific_force_n_mps2(),
                               gravity_jacobian_};
   covariance_.accumulate(error_model_blocks(point, taus_), dt);
-  if (covariance_.elapsed_s() >= cfg_.covariance_interval_s) flush_covariance();
+  if (covariance_.elapsed_s() >= cfg_.covariance_interval_s || held_s > 0.0) flush_covariance();
+  if (held_s > 0.0) {
+    const double a = cfg_.imu_gap_accel_sigma_mps2, w = cfg_.imu_gap_rate_sigma_radps;
+    P_.diagonal().segment<3>(kPos).array() += std::pow(0.5 * a * held_s * held_s, 2);
+    P_.diagonal().segment<3>(kVel).array() += std::pow(a * held_s, 2);
+    P_.diagonal().segment<3>(kAtt).array() += std::pow(w * held_s, 2);
+    ++imu_outages_;
+  }
   push_history();
   return StepStatus::Ok;
 }

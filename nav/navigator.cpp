@@ -324,6 +324,7 @@ void Navigator::publish() {
   s.dvl_sound_speed_scale = x.dvl_sound_speed_scale;
   s.sigma_dvl_sound_speed_scale = eskf_->dvl_sound_speed_sigma();
   s.counters.numerical_resets = eskf_->numerical_resets();
+  s.counters.imu_outages = eskf_->imu_outages();
 }
 
 }  // namespace nav

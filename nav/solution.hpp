@@ -46,7 +46,8 @@ struct Counters {
   std::uint64_t imu_rejected = 0;
   std::uint64_t numerical_resets = 0;
   std::uint64_t position_resets = 0;  ///< covariance resets after persistent GNSS/depth rejection
-  std::uint64_t velocity_resets = 0;  ///< covariance resets after persistent DVL rejection
+  std::uint64_t velocity_resets = 0;  ///< covariance resets after persistent GNSS velocity / DVL rejection
+  std::uint64_t imu_outages = 0;      ///< IMU outages held across, the covariance grown for each
   std::uint64_t count(MeasurementKind k, UpdateStatus s) const {
     return updates[static_cast<std::size_t>(k)][static_cast<std::size_t>(s)];
   }

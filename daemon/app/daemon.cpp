@@ -128,6 +128,8 @@ class Daemon final : public ControlHandler, public NavInputSink {
   void on_reply(const EngineReply& r);
   void persist_accept(const EngineReply& r, nlohmann::json& result);
   void persist_set(const EngineReply& r, nlohmann::json& result);
+  /// Writes the store; says in `result` and in the store's message whether it was saved.
+  void save_store(const char* what, nlohmann::json& result);
   DaemonHealth health();
   std::string one_line_status() const;
   void shutdown();
@@ -343,15 +345,7 @@ void Daemon::persist_accept(const EngineReply& r, nlohmann::json& result) {
   if (const auto u = utc_now_ns()) ctx.utc_minus_monotonic_ns = *u - time_.now();
   ctx.navd_version = kNavdVersion;
   record::push_current(start_.stored, record::entry_from_accept(r.accept, ctx));
-  const record::SaveResult s = record::CalibrationStore{}.save(start_.path, start_.stored);
-  result["saved"] = s.ok;
-  if (!s.ok) {
-    result["save_error"] = s.message;
-    log::error("calibration accepted but NOT saved to {}: {}", start_.path, s.message);
-  } else {
-    start_.loaded = true;
-    log::info("calibration saved to {}", start_.path);
-  }
+  save_store("accepted", result);
   result["old"] = protocol::to_json(calibration_values(r.accept.old_calibration));
   result["new"] = protocol::to_json(calibration_values(r.accept.new_calibration));
   nlohmann::json taken = nlohmann::json::array();
@@ -368,9 +362,21 @@ void Daemon::persist_set(const EngineReply& r, nlohmann::json& result) {
   e.source = "set";
   e.navd_version = kNavdVersion;
   record::push_current(start_.stored, e);
+  save_store("set", result);
+}
+
+void Daemon::save_store(const char* what, nlohmann::json& result) {
   const record::SaveResult s = record::CalibrationStore{}.save(start_.path, start_.stored);
   result["saved"] = s.ok;
-  if (!s.ok) result["save_error"] = s.message;
+  if (!s.ok) {
+    result["save_error"] = s.message;
+    start_.message = std::string("calibration ") + what + " but NOT saved to " + start_.path + ": " + s.message;
+    log::error("{}", start_.message);
+    return;
+  }
+  start_.loaded = true;
+  start_.message = std::string("calibration ") + what + " and saved to " + start_.path;
+  log::info("{}", start_.message);
 }
 
 void Daemon::on_reply(const EngineReply& r) {

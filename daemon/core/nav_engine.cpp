@@ -62,6 +62,12 @@ void NavEngine::maybe_start_alignment(nav::Time t) {
 void NavEngine::on_imu(const ImuInput& in) {
   if (have_imu_ && in.sample.t <= last_imu_t_) return;  // the clock model never does this; be safe
   if (in.lost_before > 0) ++imu_gaps_;
+  // The core holds the motion across a short IMU outage and grows its covariance; after this
+  // long without the IMU the attitude is beyond what a hold can claim: align again.
+  if (have_imu_ && alignment_started_ && nav::seconds_between(last_imu_t_, in.sample.t) > kMaxImuOutageS) {
+    ++imu_realignments_;
+    restart_navigator();
+  }
   maybe_start_alignment(in.sample.t);
   if (alignment_started_) nav_->propagate(in.sample);
   last_imu_t_ = in.sample.t;

@@ -48,6 +48,9 @@ class NavEngine {
   nav::Time last_imu_time() const { return last_imu_t_; }
   std::uint64_t pending_dropped() const { return pending_dropped_; }
   std::uint64_t imu_gaps() const { return imu_gaps_; }
+  /// Alignments restarted because the IMU was silent longer than kMaxImuOutageS.
+  std::uint64_t imu_realignments() const { return imu_realignments_; }
+  static constexpr double kMaxImuOutageS = 10.0;
 
  private:
   struct Pending {
@@ -73,6 +76,7 @@ class NavEngine {
   std::uint64_t order_ = 0;
   std::uint64_t pending_dropped_ = 0;
   std::uint64_t imu_gaps_ = 0;
+  std::uint64_t imu_realignments_ = 0;
   std::vector<EngineReply> replies_;
   std::array<LastUpdate, nav::kMeasurementKinds> last_{};
   std::optional<nav::Geodetic> known_position_;  // for alignment

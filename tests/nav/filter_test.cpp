@@ -323,6 +323,37 @@ TEST(FilterGating, PersistentGnssVelocityRejectionResetsTheVelocityCovariance) {
   EXPECT_LT((s.velocity_n_mps - f.gen.truth().v_n_mps).head<2>().norm(), 0.2);
 }
 
+TEST(FilterGating, ImuOutageIsHeldAndTheCovarianceCoversIt) {
+  // The IMU's line is down for 3 s (300 samples never arrive); the next sample comes with its
+  // own 10 ms of increments. The core holds its rate across the 3 s, grows the covariance by
+  // what a hold cannot know, and the GNSS fixes after it are taken, not gated out.
+  Fixture f;
+  for (int k = 0; k < 300; ++k) f.gen.step();  // lost
+  f.nav.propagate(f.gen.step());
+  const Solution& s = f.nav.solution();
+  EXPECT_EQ(s.counters.imu_outages, 1u);
+  const Vec3 dp = Earth::wgs84().ned_from_geodetic(f.gen.truth().position, s.position);
+  const Vec3 dv = s.velocity_n_mps - f.gen.truth().v_n_mps;
+  // Within the sigma it now claims (4 sigma per axis: consistent, not merely large).
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_LT(std::fabs(dp[i]), 4.0 * s.sigma_position_ned_m[i]) << i;
+    EXPECT_LT(std::fabs(dv[i]), 4.0 * s.sigma_velocity_ned_mps[i]) << i;
+  }
+  int rejected = 0, accepted = 0;
+  for (int k = 1; k <= 1000; ++k) {
+    f.nav.propagate(f.gen.step());
+    if (k % 100 == 0) {
+      const UpdateResult r = f.nav.update(f.gen.gnss());
+      if (r.status == UpdateStatus::RejectedGate) ++rejected;
+      if (r.ok()) ++accepted;
+    }
+  }
+  EXPECT_EQ(rejected, 0);
+  EXPECT_EQ(accepted, 10);
+  EXPECT_EQ(s.counters.position_resets, 0u);
+  EXPECT_EQ(s.counters.imu_outages, 1u);
+}
+
 TEST(FilterGating, PerKindGateCanBeDisabled) {
   SimpleScenario sc;
   NavigatorConfig cfg = simple_config(sc);

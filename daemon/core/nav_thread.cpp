@@ -126,7 +126,10 @@ void NavThread::run() {
     while (commands_.try_pop(cmd)) { engine_.on_command(cmd); changed = true; }
     while (aiding_.try_pop(aid)) { engine_.on_aiding(aid); changed = true; }
     while (imu_.try_pop(imu)) {
-      // Late aiding that arrived while we were stepping joins before the next sample.
+      // Aiding and commands that arrived while we were stepping join before the next sample:
+      // the I/O thread queued them before this sample (popping it makes them visible), so the
+      // engine must hold them before it steps, exactly as a replay feeding the records in order.
+      while (commands_.try_pop(cmd)) engine_.on_command(cmd);
       while (aiding_.try_pop(aid)) engine_.on_aiding(aid);
       const auto t0 = clock::now();
       engine_.on_imu(imu);

@@ -43,7 +43,7 @@ Feed make_feed(double duration_s) {
   const sim::Truth truth = sim::make_truth(sc);
   const sim::SensorStreams st = sim::generate_streams(sc, truth);
   Feed f;
-  for (const nav::ImuSample& s : st.imu) f.imu.push_back(ImuInput{0, nav::Time{s.t.ns + kImuDelayNs}, s, 0});
+  for (const nav::ImuSample& s : st.imu) f.imu.push_back(ImuInput{0, nav::Time{s.t.ns + kImuDelayNs}, s, 0, std::nullopt});
   auto add = [&](const auto& v, navd::SensorIndex id) {
     for (const auto& m : v) f.aiding.push_back(AidingInput{id, nav::Time{m.t_valid.ns + kAidingDelayNs}, m});
   };

@@ -33,20 +33,15 @@ class TcpCapture {
 
  private:
   void run(int port) {
-    const int s = socket(AF_INET, SOCK_STREAM, 0);
-    sockaddr_in a{};
-    a.sin_family = AF_INET;
-    a.sin_port = htons(static_cast<std::uint16_t>(port));
-    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-    if (connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) {
-      while (!stop_) {
-        pollfd p{s, POLLIN, 0};
-        if (poll(&p, 1, 100) <= 0) continue;
-        char buf[8192];
-        const ssize_t n = read(s, buf, sizeof buf);
-        if (n <= 0) break;
-        text_.append(buf, static_cast<std::size_t>(n));
-      }
+    const int s = connect_loopback(port);
+    if (s < 0) return;
+    while (!stop_) {
+      pollfd p{s, POLLIN, 0};
+      if (poll(&p, 1, 100) <= 0) continue;
+      char buf[8192];
+      const ssize_t n = read(s, buf, sizeof buf);
+      if (n <= 0) break;
+      text_.append(buf, static_cast<std::size_t>(n));
     }
     close(s);
   }

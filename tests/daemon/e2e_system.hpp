@@ -226,15 +226,23 @@ inline std::optional<std::array<double, 2>> horizontal_error_m(const System& sys
                                (lon - tr->lon_deg) * kDegToRad * kEarthRadiusM * std::cos(tr->lat_deg * kDegToRad)};
 }
 
-/// Connects to 127.0.0.1:port and returns what arrives within `wall`.
-inline std::string read_tcp(int port, std::chrono::milliseconds wall) {
+/// A TCP socket connected to 127.0.0.1:port, or -1.
+inline int connect_loopback(int port) {
   const int s = socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in a{};
   a.sin_family = AF_INET;
   a.sin_port = htons(static_cast<std::uint16_t>(port));
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  if (s >= 0 && connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) return s;
+  if (s >= 0) close(s);
+  return -1;
+}
+
+/// Connects to 127.0.0.1:port and returns what arrives within `wall`.
+inline std::string read_tcp(int port, std::chrono::milliseconds wall) {
+  const int s = connect_loopback(port);
   std::string text;
-  if (connect(s, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0) {
+  if (s >= 0) {
     const auto end = std::chrono::steady_clock::now() + wall;
     while (std::chrono::steady_clock::now() < end) {
       pollfd p{s, POLLIN, 0};
@@ -244,8 +252,8 @@ inline std::string read_tcp(int port, std::chrono::milliseconds wall) {
       if (n <= 0) break;
       text.append(buf, static_cast<std::size_t>(n));
     }
+    close(s);
   }
-  close(s);
   return text;
 }
 

@@ -102,24 +102,16 @@ StepStatus EskfCore::propagate(const ImuSample& s) {
   if (check_imu_sample(s) != ImuSampleFault::None) return StepStatus::RejectedInvalid;
   if (initialised_ && s.t <= current_.nav.t) return StepStatus::RejectedTimeOrder;
 
-  // Samples lost that nobody held (the increments span less than the time since the previous
-  // sample): hold this sample's rate across the whole span, so that the motion and the
-  // process noise cover the time that passed.
-  double dt = s.dt_s;
-  Vec3 dtheta = s.dtheta_b_rad, dvel = s.dvel_b_mps;
-  if (initialised_) {
-    const double span_s = seconds_between(current_.nav.t, s.t);
-    if (span_s > kImuGapFactor * dt) {
-      const double scale = span_s / dt;
-      dtheta *= scale;
-      dvel *= scale;
-      dt = span_s;
-    }
-  }
-  // A sample spanning several intervals is a hold across an outage: count the time it held.
+  // An outage: the increments span several usual intervals (a hold across lost samples), or
+  // the time jumped past samples nobody held. The motion over it is not integrated from a
+  // guess (holding a wave's instantaneous roll rate for seconds does more harm than good);
+  // the covariance grows by what was not seen.
+  const double dt = s.dt_s;
+  const Vec3 dtheta = s.dtheta_b_rad, dvel = s.dvel_b_mps;
+  const double span_s = initialised_ ? seconds_between(current_.nav.t, s.t) : dt;
   double held_s = 0.0;
-  if (typical_dt_s_ > 0.0 && dt > kImuGapFactor * typical_dt_s_)
-    held_s = dt - typical_dt_s_;
+  if (typical_dt_s_ > 0.0 && span_s > kImuGapFactor * typical_dt_s_)
+    held_s = span_s - typical_dt_s_;
   else
     typical_dt_s_ = dt;
   const NavState before = ins_.state();

@@ -169,8 +169,10 @@ struct NavigatorConfig {
   double covariance_interval_s = 0.05;    ///< P propagated with an accumulated transition matrix
   double dvl_misalignment_process_radps = 0.0;  ///< random walk on calibration states (0 = constant)
   double dvl_scale_process_per_s = 0.0;
-  /// An IMU outage (samples lost, the increments of the next one span it, or the time jumped past
-  /// them): the covariance grows by the motion not seen, the vehicle's acceleration and turn rate over the outage
+  /// An IMU outage (samples lost: the time jumped further than the next sample's increments
+  /// span): a gap of a few samples is held at the measured rate, a longer one coasted at
+  /// constant velocity and attitude, and the covariance grows by the motion not seen, the
+  /// change of the vehicle's acceleration and turn rate over the outage
   /// (1 sigma, taken as white over the outage: velocity sigma a T, position a T^2 / 2, attitude
   /// w T). Defaults: a surface vessel or AUV in a sea state, 0.5 m/s^2 and 2 deg/s.
   double imu_gap_accel_sigma_mps2 = 0.5;

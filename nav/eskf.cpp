@@ -17,6 +17,8 @@ constexpr double kRateLowPass_s = 0.05;
 // An interval this many times the usual one is an outage, not sampling jitter (the daemon's
 // clock model calls a gap at the same factor, ClockOptions::imu_gap_factor).
 constexpr double kImuGapFactor = 1.5;
+// Longest gap held at the measured rate (a few lost frames); longer ones are coasted.
+constexpr double kMaxRateHold_s = 0.05;
 
 bool finite(const Vec3& v) { return v.allFinite(); }
 /// The state moved by dt (|dt| <= half an IMU interval) with its stored rates: a time of
@@ -102,18 +104,29 @@ StepStatus EskfCore::propagate(const ImuSample& s) {
   if (check_imu_sample(s) != ImuSampleFault::None) return StepStatus::RejectedInvalid;
   if (initialised_ && s.t <= current_.nav.t) return StepStatus::RejectedTimeOrder;
 
-  // An outage: the increments span several usual intervals (a hold across lost samples), or
-  // the time jumped past samples nobody held. The motion over it is not integrated from a
-  // guess (holding a wave's instantaneous roll rate for seconds does more harm than good);
-  // the covariance grows by what was not seen.
-  const double dt = s.dt_s;
-  const Vec3 dtheta = s.dtheta_b_rad, dvel = s.dvel_b_mps;
-  const double span_s = initialised_ ? seconds_between(current_.nav.t, s.t) : dt;
-  double held_s = 0.0;
-  if (typical_dt_s_ > 0.0 && span_s > kImuGapFactor * typical_dt_s_)
-    held_s = span_s - typical_dt_s_;
-  else
-    typical_dt_s_ = dt;
+  // Samples lost before this one: the time since the previous sample is longer than the
+  // interval its increments span. A short gap is held at this sample's rate (a lost frame
+  // or two in a turn loses no heading); a long one is coasted at constant velocity and
+  // attitude, since holding a wave's instantaneous roll rate for seconds does more harm than
+  // good. Either way the covariance grows by the motion not seen (NavigatorConfig).
+  double dt = s.dt_s;
+  Vec3 dtheta = s.dtheta_b_rad, dvel = s.dvel_b_mps;
+  double unseen_s = 0.0;
+  if (initialised_) {
+    const double span_s = seconds_between(current_.nav.t, s.t);
+    if (span_s > kImuGapFactor * dt) {
+      unseen_s = span_s - dt;
+      if (unseen_s <= kMaxRateHold_s) {
+        dtheta *= span_s / dt;
+        dvel *= span_s / dt;
+        dt = span_s;
+      } else {
+        NavState& x = ins_.mutable_state();
+        x.position = Earth::wgs84().displace(x.position, x.v_n_mps * unseen_s);
+        x.t = Time{s.t.ns - static_cast<std::int64_t>(std::llround(dt * 1e9))};
+      }
+    }
+  }
   const NavState before = ins_.state();
   Increments inc;
   inc.dt_s = dt;
@@ -172,12 +185,12 @@ StepStatus EskfCore::propagate(const ImuSample& s) {
   const ErrorModelPoint point{after.position, after.v_n_mps, after.q_n_b.toRotationMatrix(), ins_.specific_force_n_mps2(),
                               gravity_jacobian_};
   covariance_.accumulate(error_model_blocks(point, taus_), dt);
-  if (covariance_.elapsed_s() >= cfg_.covariance_interval_s || held_s > 0.0) flush_covariance();
-  if (held_s > 0.0) {
+  if (covariance_.elapsed_s() >= cfg_.covariance_interval_s || unseen_s > 0.0) flush_covariance();
+  if (unseen_s > 0.0) {
     const double a = cfg_.imu_gap_accel_sigma_mps2, w = cfg_.imu_gap_rate_sigma_radps;
-    P_.diagonal().segment<3>(kPos).array() += std::pow(0.5 * a * held_s * held_s, 2);
-    P_.diagonal().segment<3>(kVel).array() += std::pow(a * held_s, 2);
-    P_.diagonal().segment<3>(kAtt).array() += std::pow(w * held_s, 2);
+    P_.diagonal().segment<3>(kPos).array() += std::pow(0.5 * a * unseen_s * unseen_s, 2);
+    P_.diagonal().segment<3>(kVel).array() += std::pow(a * unseen_s, 2);
+    P_.diagonal().segment<3>(kAtt).array() += std::pow(w * unseen_s, 2);
     ++imu_outages_;
   }
   push_history();

@@ -75,7 +75,7 @@ class EskfCore {
   Vec3 angular_rate_b_radps() const { return current_.gyro_raw_radps - current_.gyro_bias_radps; }
   Vec3 specific_force_b_mps2() const { return last_f_b_; }
   std::uint64_t numerical_resets() const { return numerical_resets_; }
-  /// IMU samples that held the motion across an outage (the covariance grown for it).
+  /// IMU outages bridged (held or coasted, the covariance grown for each).
   std::uint64_t imu_outages() const { return imu_outages_; }
 
  private:
@@ -104,7 +104,6 @@ class EskfCore {
   bool gnss_bias_estimated_ = false;
   bool dvl_bias_estimated_ = false;
   double last_dt_s_ = 0.01;
-  double typical_dt_s_ = 0.0;  // the sample interval outside outages (0: none seen yet)
   std::uint64_t imu_outages_ = 0;
   Vec3 last_f_b_ = Vec3::Zero();
   std::uint64_t numerical_resets_ = 0;

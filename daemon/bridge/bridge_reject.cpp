@@ -9,7 +9,6 @@ const char* to_string(BridgeReject r) {
     case BridgeReject::implausible_value: return "implausible_value";
     case BridgeReject::invalid_axis: return "invalid_axis";
     case BridgeReject::bad_interval: return "bad_interval";
-    case BridgeReject::gap_too_long: return "gap_too_long";
     case BridgeReject::no_fix: return "no_fix";
     case BridgeReject::missing_field: return "missing_field";
     case BridgeReject::status_void: return "status_void";

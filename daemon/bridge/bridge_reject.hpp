@@ -12,7 +12,6 @@ enum class BridgeReject : std::uint8_t {
   implausible_value,    ///< finite but absurd (beyond the physical or protocol range)
   invalid_axis,         ///< KVH: an axis flagged invalid in the status byte
   bad_interval,         ///< IMU: dt_s <= 0 or non-finite
-  gap_too_long,         ///< IMU: gap longer than a constant-rate hold can honestly bridge
   no_fix,               ///< GGA quality 0 or no position
   missing_field,        ///< a field the measurement needs is empty (GGA altitude, PRVAT pressure)
   status_void,          ///< RMC status V / VTG mode N

@@ -6,12 +6,11 @@
 
 namespace navd {
 
-KvhBridge::KvhBridge(const SensorOptions& sensor, KvhBridgeOptions opt)
+KvhBridge::KvhBridge(const SensorOptions& sensor)
     : C_b_imu_(mounting_dcm(sensor.mounting_rpy_rad)),
       nominal_dt_s_(sensor.kvh.data_rate_hz > 0.0 ? 1.0 / sensor.kvh.data_rate_hz : 0.0),
       max_rate_radps_(sensor.kvh.max_rate_radps),
-      max_accel_mps2_(sensor.kvh.max_accel_mps2),
-      opt_(opt) {}
+      max_accel_mps2_(sensor.kvh.max_accel_mps2) {}
 
 BridgeResult<nav::ImuSample> KvhBridge::map(const drivers::KvhSample& s, nav::Time t, double dt_s) const {
   using R = BridgeResult<nav::ImuSample>;
@@ -30,16 +29,11 @@ BridgeResult<nav::ImuSample> KvhBridge::map(const drivers::KvhSample& s, nav::Ti
   if (dtheta_imu.norm() > max_rate_radps_ * period_s || dv_imu.norm() > max_accel_mps2_ * period_s)
     return R::refused(BridgeReject::implausible_value);
 
-  double scale = 1.0;
-  if (dt_s > opt_.gap_factor * period_s) {
-    if (dt_s > opt_.max_hold_s) return R::refused(BridgeReject::gap_too_long);
-    scale = dt_s / period_s;  // constant-rate hold across the lost samples
-  }
   nav::ImuSample out;
   out.t = t;
   out.dt_s = dt_s;
-  out.dtheta_b_rad = scale * (C_b_imu_ * dtheta_imu);
-  out.dvel_b_mps = scale * (C_b_imu_ * dv_imu);
+  out.dtheta_b_rad = C_b_imu_ * dtheta_imu;
+  out.dvel_b_mps = C_b_imu_ * dv_imu;
   return R::ok(out);
 }
 

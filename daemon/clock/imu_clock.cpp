@@ -158,13 +158,13 @@ ImuTime ImuClock::emit(std::int64_t k, std::int64_t n, bool reset) {
     ++status_.clamped;
   }
   out.t = nav::Time{t};
-  // The interval the increments span is the sensor's own: n of its periods, whatever the
-  // stamps did (a late burst, a lowered line). Only a re-anchored time base, whose counter
-  // says nothing, takes the elapsed time. Integrating over a time that is not the sensor's
-  // would add g * (error) to the vertical velocity.
-  out.dt_s = reset ? static_cast<double>(t - t_prev_) * 1e-9 : static_cast<double>(n) * period_ns_ * 1e-9;
+  // The sample's increments span one period of the sensor's clock, whatever the stamps did (a
+  // late burst, a lowered line) and however many samples were lost before it: integrating over
+  // another interval would put g * (error) into the vertical velocity. The time t says how
+  // much time passed; the core deals with what it did not see (nav/eskf.hpp).
+  out.dt_s = period_ns_ * 1e-9;
   out.lost_before = static_cast<std::uint32_t>(std::min<std::int64_t>(n - 1, UINT32_MAX));
-  out.gap = n > 1 || out.dt_s > options_.imu_gap_factor * nominal_period_ns_ * 1e-9;
+  out.gap = n > 1 || static_cast<double>(t - t_prev_) > options_.imu_gap_factor * nominal_period_ns_;
   out.reset = reset;
   if (out.gap) ++status_.gaps;
   status_.lost_samples += out.lost_before;

@@ -27,9 +27,9 @@
 // that block; in an unbroken stream with consecutive counters the sensor's clock cannot have
 // moved, so late blocks are a stalled reader and the line stays.
 //
-// dt (the interval the sample's increments span) is the sensor's: the counter step times the
-// fitted period, independent of how the stamps arrived; only after a re-anchor is it the
-// elapsed time. Guarantee: t is strictly increasing and advances at least half the nominal
+// dt (the interval the sample's increments span) is one fitted period of the sensor's clock,
+// independent of how the stamps arrived; after lost samples t advances further than dt and the
+// core accounts for the time it did not see. Guarantee: t is strictly increasing and advances at least half the nominal
 // period per sample. When a re-anchor puts the line before the previous output (stamps went
 // backwards, or the first frames of a batch came in late), the times advance by half a period
 // per sample (`clamped`) until they meet the line again.
@@ -47,7 +47,7 @@ namespace navd {
 
 struct ImuTime {
   nav::Time t;                    ///< sample time of validity, CLOCK_MONOTONIC
-  double dt_s = 0.0;              ///< interval the increments span: n sensor periods (elapsed time after a re-anchor; first sample: nominal period)
+  double dt_s = 0.0;              ///< interval the sample's increments span: one period of the sensor's clock
   std::uint32_t lost_before = 0;  ///< samples missing before this one (from counter + stamps)
   bool gap = false;               ///< samples were lost, or dt > imu_gap_factor * period
   bool reset = false;             ///< the time base was re-anchored at this sample

@@ -49,7 +49,7 @@ void emit_result(SensorChannel& ch, const UtcClock& utc, const BridgeResult<Brid
 class KvhDecoder final : public SensorChannel::Decoder {
  public:
   KvhDecoder(SensorChannel& ch, const SensorOptions& s, const ClockOptions& c)
-      : ch_(ch), parser_(s.kvh), clock_(s.kvh.data_rate_hz, c), bridge_(s, KvhBridgeOptions{c.imu_gap_factor, 0.5}) {}
+      : ch_(ch), parser_(s.kvh), clock_(s.kvh.data_rate_hz, c), bridge_(s) {}
   void feed(const drivers::RxChunk& c) override {
     parser_.feed(c, [&](const drivers::kvh::KvhMessage& m) {
       if (const auto* s = std::get_if<drivers::kvh::KvhSample>(&m)) on_sample(*s);  // BIT: counted by the parser

@@ -1,4 +1,4 @@
-// KVH sample -> nav::ImuSample (daemon/bridge/kvh_bridge.hpp): case-to-body rotation, gap hold,
+// KVH sample -> nav::ImuSample (daemon/bridge/kvh_bridge.hpp): case-to-body rotation, no gap hold,
 // refusals. Values hand-computed.
 #include <gtest/gtest.h>
 
@@ -72,20 +72,16 @@ TEST(KvhBridge, Roll180UpsideDownAndPitch90) {
   expect_vec(p.value->dvel_b_mps, 0.3, 0.2, -0.1);
 }
 
-TEST(KvhBridge, GapIsBridgedByAConstantRateHold) {
+TEST(KvhBridge, IncrementsAreTheSamplesOwnWhateverTheGap) {
+  // Lost samples are the core's to bridge (nav/eskf.hpp): the mapping never scales increments
+  // or refuses a sample for the time that passed before it.
   const KvhBridge b(imu());
-  // Two samples lost: dt = 3 periods, increments of one period scaled by 3.
-  const auto r = b.map(sample({1e-4, 0, 0}, {0, 0, -0.098}), nav::Time{0}, 0.03);
+  const auto r = b.map(sample({1e-4, 0, 0}, {0, 0, -0.098}), nav::Time{3'000'000'000}, 0.01);
   ASSERT_TRUE(r);
-  EXPECT_EQ(r.value->dt_s, 0.03);
-  expect_vec(r.value->dtheta_b_rad, 3e-4, 0, 0, 1e-17);
-  expect_vec(r.value->dvel_b_mps, 0, 0, -0.294, 1e-15);
-  // Clock drift/jitter within gap_factor (1.5 periods) is not a gap: no scaling.
-  const auto j = b.map(sample({1e-4, 0, 0}, {0, 0, -0.098}), nav::Time{0}, 0.0149);
-  ASSERT_TRUE(j);
-  expect_vec(j.value->dtheta_b_rad, 1e-4, 0, 0);
-  // Beyond max_hold_s (0.5 s): refused.
-  EXPECT_EQ(b.map(sample({1e-4, 0, 0}, {0, 0, -0.098}), nav::Time{0}, 0.6).reject, BridgeReject::gap_too_long);
+  EXPECT_EQ(r.value->dt_s, 0.01);
+  EXPECT_EQ(r.value->t.ns, 3'000'000'000);
+  expect_vec(r.value->dtheta_b_rad, 1e-4, 0, 0);
+  expect_vec(r.value->dvel_b_mps, 0, 0, -0.098);
 }
 
 TEST(KvhBridge, Refusals) {

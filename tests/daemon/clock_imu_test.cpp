@@ -132,7 +132,8 @@ TEST(ClockImu, LostSamplesGiveTheGapAndItsDt) {
   EXPECT_EQ(after.lost_before, 7u);
   EXPECT_TRUE(after.gap);
   EXPECT_FALSE(after.reset);
-  EXPECT_NEAR(after.dt_s, 0.08, 2 * kFitBound_s);
+  EXPECT_NEAR((after.t.ns - f.out[2999].t.ns) * 1e-9, 0.08, 2 * kFitBound_s);
+  EXPECT_NEAR(after.dt_s, 0.01, 1e-6);  // its increments span one period
   EXPECT_EQ(f.clock.status().gaps, 1u);
   EXPECT_EQ(f.clock.status().lost_samples, 7u);
   EXPECT_LT(f.max_error_s(kSettled, f.out.size()), kFitBound_s);
@@ -147,7 +148,8 @@ TEST(ClockImu, TwoSecondSilenceResolvedFromTheStamps) {
   const ImuTime& after = f.out[3000];
   EXPECT_EQ(after.lost_before, 200u);
   EXPECT_TRUE(after.gap);
-  EXPECT_NEAR(after.dt_s, 2.01, 2 * kFitBound_s);
+  EXPECT_NEAR((after.t.ns - f.out[2999].t.ns) * 1e-9, 2.01, 2 * kFitBound_s);
+  EXPECT_NEAR(after.dt_s, 0.01, 1e-6);
   EXPECT_EQ(f.clock.status().silences, 1u);
   EXPECT_EQ(f.clock.status().counter_resets, 0u);
   EXPECT_LT(f.max_error_s(kSettled, f.out.size()), kFitBound_s);
@@ -166,8 +168,9 @@ TEST(ClockImu, PowerCycledSensorIsReanchored) {
   const ImuTime& after = f.out[3000];
   EXPECT_TRUE(after.gap);
   // The first stamp after the return is late by its read's batching (<= 3 periods + 3 ms).
-  EXPECT_GT(after.dt_s, 2.0037 - 1e-3);
-  EXPECT_LT(after.dt_s, 2.0037 + 0.035);
+  const double elapsed_s = (after.t.ns - f.out[2999].t.ns) * 1e-9;
+  EXPECT_GT(elapsed_s, 2.0037 - 1e-3);
+  EXPECT_LT(elapsed_s, 2.0037 + 0.035);
   EXPECT_GE(f.clock.status().counter_resets + f.clock.status().phase_steps, 1u);
   EXPECT_LT(f.max_error_s(3500, 3000 + kSettled), kWarmupBound_s);
   EXPECT_LT(f.max_error_s(3000 + kSettled, f.out.size()), kFitBound_s);
@@ -183,8 +186,9 @@ TEST(ClockImu, CounterResetIsDetectedAndReanchored) {
   const ImuTime& jump = f.out[3000];
   EXPECT_TRUE(jump.reset);
   EXPECT_EQ(f.clock.status().counter_resets, 1u);
-  EXPECT_GT(jump.dt_s, 0.004);  // at least half a period, at most the batching delay
-  EXPECT_LT(jump.dt_s, 0.05);
+  const double jump_s = (jump.t.ns - f.out[2999].t.ns) * 1e-9;
+  EXPECT_GT(jump_s, 0.004);  // at least half a period, at most the batching delay
+  EXPECT_LT(jump_s, 0.05);
   EXPECT_LT(f.max_error_s(3500, 3000 + kSettled), kWarmupBound_s);
   EXPECT_LT(f.max_error_s(3000 + kSettled, f.out.size()), kFitBound_s);
 }
@@ -200,7 +204,7 @@ TEST(ClockImu, StampsGoingBackwardsNeverMoveTimeBackwards) {
   EXPECT_GE(s.backwards_stamps, 1u);
   EXPECT_TRUE(f.out[3000].reset);
   EXPECT_GT(s.clamped, 0u);  // held forward until the line caught up
-  for (std::size_t i = 3001; i < f.out.size(); ++i) EXPECT_GE(f.out[i].dt_s, 0.005 - 1e-9);
+  for (std::size_t i = 3001; i < f.out.size(); ++i) EXPECT_GE(f.out[i].t.ns - f.out[i - 1].t.ns, 5'000'000 - 1);
   // Once caught up it follows the new stamp base again.
   EXPECT_LT(f.max_error_s(3000 + 100 + kSettled, f.out.size(), -500'000'000), kFitBound_s);
 }

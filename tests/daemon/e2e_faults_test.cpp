@@ -25,13 +25,7 @@ constexpr double kMarginM = 2.0;
 
 std::uint64_t u64(const json& j, const std::string& key) { return j.value(key, std::uint64_t{0}); }
 
-std::uint64_t rejects(const json& sensor, const std::string& reason) {
-  return sensor.contains("rejects") ? sensor["rejects"].value(reason, std::uint64_t{0}) : 0;
-}
-
-// Disabled: navd does not yet keep its sigma honest across a multi-second IMU outage (the
-// position error after the gap exceeds the sigma it reports); open in issue 8.
-TEST(E2eFaults, DISABLED_ImuPtyClosedTwoSecondsGapReportedResumesWithinSigma) {
+TEST(E2eFaults, ImuPtyClosedTwoSecondsGapReportedResumesWithinSigma) {
   System sys({kSpeed, 0.0, {}});
   ASSERT_TRUE(sys.start()) << sys.logs();
   const auto nav = sys.wait_mode({"navigating"}, 90s);
@@ -60,11 +54,10 @@ TEST(E2eFaults, DISABLED_ImuPtyClosedTwoSecondsGapReportedResumesWithinSigma) {
   // 2 s at 100 Hz = 200 samples at least; navd's reopen back-off (0.1 s doubling, wall clock, so
   // x10 simulated here) makes the gap it sees longer.
   EXPECT_GE(lost, 190u) << gap->dump();
-  std::printf("[imu gap] lost samples %llu (%.2f s), reopens %llu -> %llu, gap_too_long rejects %llu\n",
+  std::printf("[imu gap] lost samples %llu (%.2f s), reopens %llu -> %llu\n",
               static_cast<unsigned long long>(lost), static_cast<double>(lost) / 100.0,
               static_cast<unsigned long long>(u64(imu_before, "reopens")),
-              static_cast<unsigned long long>(u64(imu_gap, "reopens")),
-              static_cast<unsigned long long>(rejects(imu_gap, "gap_too_long")));
+              static_cast<unsigned long long>(u64(imu_gap, "reopens")));
 
   // Resumed: navigating again, the IMU stream open and fresh, the solution time moving on.
   const auto resumed = sys.wait_mode({"navigating"}, 30s);

@@ -22,7 +22,7 @@ long long rejects_of(const json& st, const std::string& sensor) {
     for (const auto& [reason, n] : s["rejects"].items()) {
       // Good data the configuration does not use, and IMU gaps of a loaded machine, are not
       // what the garbage causes.
-      if (reason != "unused_by_config" && reason != "course_undefined" && reason != "gap_too_long")
+      if (reason != "unused_by_config" && reason != "course_undefined")
         sum += n.get<long long>();
     }
     return sum;

@@ -91,21 +91,30 @@ StateMat error_model_F(const ErrorModelPoint& p, const ErrorModelTaus& taus) {
   return F;
 }
 
+namespace {
+/// The INS rows (position .. accelerometer bias) of F M for an M of N columns: sums of 3x3
+/// blocks of F times 3-row slabs of M.
+template <int N, class Mat>
+void multiply_ins_rows(const ErrorModelBlocks& b, const Mat& M, Mat& out) {
+  using namespace sx;
+  out.template block<3, N>(kPos, 0).noalias() = b.rr * M.template block<3, N>(kPos, 0) + M.template block<3, N>(kVel, 0);
+  out.template block<3, N>(kVel, 0).noalias() = b.vr * M.template block<3, N>(kPos, 0);
+  out.template block<3, N>(kVel, 0).noalias() += b.vv * M.template block<3, N>(kVel, 0);
+  out.template block<3, N>(kVel, 0).noalias() += b.vphi * M.template block<3, N>(kAtt, 0);
+  out.template block<3, N>(kVel, 0).noalias() += b.vba * M.template block<3, N>(kAccelBias, 0);
+  out.template block<3, N>(kAtt, 0).noalias() = b.phir * M.template block<3, N>(kPos, 0);
+  out.template block<3, N>(kAtt, 0).noalias() += b.phiv * M.template block<3, N>(kVel, 0);
+  out.template block<3, N>(kAtt, 0).noalias() += b.phiphi * M.template block<3, N>(kAtt, 0);
+  out.template block<3, N>(kAtt, 0).noalias() += b.phibg * M.template block<3, N>(kGyroBias, 0);
+  out.template block<3, N>(kGyroBias, 0) = b.bg_decay * M.template block<3, N>(kGyroBias, 0);
+  out.template block<3, N>(kAccelBias, 0) = b.ba_decay * M.template block<3, N>(kAccelBias, 0);
+}
+}  // namespace
+
 void multiply_F(const ErrorModelBlocks& b, const StateMat& M, StateMat& out) {
   using namespace sx;
   constexpr int N = kN;
-  // Rows of out are sums of 3x3 blocks of F times 3-row slabs of M.
-  out.block<3, N>(kPos, 0).noalias() = b.rr * M.block<3, N>(kPos, 0) + M.block<3, N>(kVel, 0);
-  out.block<3, N>(kVel, 0).noalias() = b.vr * M.block<3, N>(kPos, 0);
-  out.block<3, N>(kVel, 0).noalias() += b.vv * M.block<3, N>(kVel, 0);
-  out.block<3, N>(kVel, 0).noalias() += b.vphi * M.block<3, N>(kAtt, 0);
-  out.block<3, N>(kVel, 0).noalias() += b.vba * M.block<3, N>(kAccelBias, 0);
-  out.block<3, N>(kAtt, 0).noalias() = b.phir * M.block<3, N>(kPos, 0);
-  out.block<3, N>(kAtt, 0).noalias() += b.phiv * M.block<3, N>(kVel, 0);
-  out.block<3, N>(kAtt, 0).noalias() += b.phiphi * M.block<3, N>(kAtt, 0);
-  out.block<3, N>(kAtt, 0).noalias() += b.phibg * M.block<3, N>(kGyroBias, 0);
-  out.block<3, N>(kGyroBias, 0) = b.bg_decay * M.block<3, N>(kGyroBias, 0);
-  out.block<3, N>(kAccelBias, 0) = b.ba_decay * M.block<3, N>(kAccelBias, 0);
+  multiply_ins_rows<N>(b, M, out);
   out.block<4, N>(kDvlMis, 0).setZero();
   out.block<1, N>(kDvlTime, 0).setZero();
   out.block<3, N>(kGnssBias, 0) = b.gnss_decay * M.block<3, N>(kGnssBias, 0);
@@ -124,19 +133,7 @@ UncoupledVec uncoupled_decays(const ErrorModelTaus& taus) {
 }
 
 void multiply_F_coupled(const ErrorModelBlocks& b, const CoupledMat& M, CoupledMat& out) {
-  using namespace sx;
-  constexpr int N = kCoupledStates;
-  out.block<3, N>(kPos, 0).noalias() = b.rr * M.block<3, N>(kPos, 0) + M.block<3, N>(kVel, 0);
-  out.block<3, N>(kVel, 0).noalias() = b.vr * M.block<3, N>(kPos, 0);
-  out.block<3, N>(kVel, 0).noalias() += b.vv * M.block<3, N>(kVel, 0);
-  out.block<3, N>(kVel, 0).noalias() += b.vphi * M.block<3, N>(kAtt, 0);
-  out.block<3, N>(kVel, 0).noalias() += b.vba * M.block<3, N>(kAccelBias, 0);
-  out.block<3, N>(kAtt, 0).noalias() = b.phir * M.block<3, N>(kPos, 0);
-  out.block<3, N>(kAtt, 0).noalias() += b.phiv * M.block<3, N>(kVel, 0);
-  out.block<3, N>(kAtt, 0).noalias() += b.phiphi * M.block<3, N>(kAtt, 0);
-  out.block<3, N>(kAtt, 0).noalias() += b.phibg * M.block<3, N>(kGyroBias, 0);
-  out.block<3, N>(kGyroBias, 0) = b.bg_decay * M.block<3, N>(kGyroBias, 0);
-  out.block<3, N>(kAccelBias, 0) = b.ba_decay * M.block<3, N>(kAccelBias, 0);
+  multiply_ins_rows<kCoupledStates>(b, M, out);
 }
 
 StateVec process_noise_density(const ImuNoise& imu, const GnssSpec& gnss, const DvlSpec& dvl, double mis_radps,

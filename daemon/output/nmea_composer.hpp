@@ -18,8 +18,8 @@
 //     require status V whenever the mode is not A/D; navd keeps A+E as issue 7 asks so that
 //     consumers keep the estimated position and see it flagged E.)
 //   - the position is invalid when not finite, or its horizontal sigma exceeds
-//     max_horizontal_sigma_m, or the solution is older than kMaxSolutionAgeNs at now_ns (the
-//     navigation thread stalled): GGA quality 0 without position, RMC status V mode N, VTG
+//     max_horizontal_sigma_m, or the solution is older than kMaxSolutionAgeNs at now_ns (its
+//     IMU sample arrived that late, a stalled reader): GGA quality 0 without position, RMC status V mode N, VTG
 //     mode N without values;
 //   - while UTC is unknown, no time-tagged sentence (GGA, RMC, ZDA, GST, PASHR) is sent;
 //     HDT, VTG and PRDID carry no time and still go.

@@ -8,7 +8,7 @@ add_library(sim STATIC
   random.cpp smooth_step.cpp trajectory.cpp builtin_trajectories.cpp waves.cpp truth.cpp
   ideal_imu.cpp imu_model.cpp aiding_models.cpp scenario.cpp sensor_streams.cpp
   # exports
-  export_csv.cpp wire_export.cpp
+  export_csv.cpp wire_messages.cpp wire_export.cpp
   # runs through nav::Navigator and their reports
   run.cpp report_run.cpp paper_reports.cpp
   # Monte Carlo: plan, records, statistics, one writer per format, merge of shards

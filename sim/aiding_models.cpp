@@ -69,6 +69,10 @@ nav::DvlVelocity DvlModel::finish(const TruthState& s, const Vec3& v_d, nav::Tim
   m.v_d_mps = v_d * (1.0 + scale_err_) / (1.0 + o_.scale_factor) + bias_ + (o_.noise ? sigma : 0.0) * n;
   m.valid = !drop && !tilt_loss && !inside(o_.bottom_lock_loss, s.t_s);
   if (!m.valid) m.v_d_mps.setZero();
+  if (m.valid && o_.water_depth_m > 0.0) {  // without bottom lock a DVL reports no altitude
+    const double h_transducer_m = s.position.h_m - (s.C_n_b * (o_.lever_b_m + o_.lever_arm_error_m)).z();
+    m.altitude_m = std::max(0.0, o_.water_depth_m + h_transducer_m);
+  }
   return m;
 }
 

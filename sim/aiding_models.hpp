@@ -46,6 +46,9 @@ struct DvlOptions {
   Vec3 lever_arm_error_m = Vec3::Zero(); ///< true lever arm = lever_b_m + this
   double tilt_loss_threshold_rad = 0.0;  ///< > 0: bottom lock may be lost above this tilt
   double tilt_loss_probability = 0.0;    ///< per ping, while above the threshold
+  /// Flat seabed this far below the sea surface (ellipsoidal height 0): the reported altitude is
+  /// its vertical distance from the transducer; 0 = no altitude reported. The filter never uses it.
+  double water_depth_m = 40.0;
 };
 
 struct GnssOptions {

@@ -196,6 +196,8 @@ void read_dvl(Section s, DvlOptions& o) {
   s.vec3("lever_arm_error_m", o.lever_arm_error_m);
   s.nonneg("tilt_loss_threshold_deg", o.tilt_loss_threshold_rad, kDeg);
   s.nonneg("tilt_loss_probability", o.tilt_loss_probability);
+  s.nonneg("water_depth_m", o.water_depth_m);
+  if (o.water_depth_m > 11000.0) s.fail("water_depth_m", "must be <= 11000 m (the deepest ocean)");
   // The filter applies measurements up to 1.5 s old (nav::NavigatorConfig::max_latency_s).
   if (o.latency_s + 3.0 * o.latency_jitter_s > 1.5) s.fail("latency_s", "latency_s + 3 latency_jitter_s must be <= 1.5 s");
   if (o.ping_duration_s > 1.0 / o.rate_hz) s.fail("ping_duration_s", "must not exceed the ping interval 1 / rate_hz");

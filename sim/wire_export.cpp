@@ -7,21 +7,17 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string_view>
 #include <vector>
 
-#include "drivers/depth/prvat.hpp"
-#include "drivers/dvl/wl_json.hpp"
-#include "drivers/kvh/kvh_convert.hpp"
-#include "drivers/kvh/kvh_encoder.hpp"
-#include "drivers/nmea/encoder.hpp"
+#include "sim/wire_messages.hpp"
 
 namespace sim {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
 constexpr std::int64_t kNsPerS = 1'000'000'000LL;
 constexpr std::int64_t kNsPerDay = 86'400LL * kNsPerS;
 
@@ -68,30 +64,13 @@ bool parse_fraction_ns(std::string_view s, std::int64_t& ns) {
 }
 
 
-void put_nmea(Out& f, const drivers::nmea::Encoded& e, const char* what, std::int64_t t_ns, std::size_t& count) {
-  if (!e.ok())
-    throw std::runtime_error(std::string("navsim export --wire: NMEA encoder refused ") + what + " at t = " +
-                             std::to_string(static_cast<double>(t_ns) * 1e-9) + " s: " +
-                             std::string(drivers::reject_reason_name(e.error)));
-  f.write(e.text());
-  ++count;
-}
-
 std::size_t write_kvh(const SensorStreams& st, const std::string& dir, const WireOptions& opt) {
   const drivers::KvhConfig cfg = wire_kvh_config(st);
   Out f(dir, "imu.kvh");
-  std::array<std::uint8_t, drivers::kKvhMaxFrameLen> buf{};
   std::size_t k = 0;
   for (const nav::ImuSample& s : st.imu) {
-    drivers::KvhRawFrame raw =
-        drivers::kvh_from_si({s.dtheta_b_rad.x(), s.dtheta_b_rad.y(), s.dtheta_b_rad.z()},
-                             {s.dvel_b_mps.x(), s.dvel_b_mps.y(), s.dvel_b_mps.z()}, cfg);
-    raw.status = drivers::kKvhStatusAllGood;
-    raw.seq = static_cast<std::uint8_t>(k & 0x7F);
-    raw.temperature = opt.kvh_temperature;
-    const std::size_t n = drivers::kvh_encode(raw, buf);
-    if (n != drivers::kKvhLenA) throw std::runtime_error("navsim export --wire: KVH encoder failed");
-    f.write(buf.data(), n);
+    const auto frame = kvh_frame(s, static_cast<std::uint8_t>(k & 0x7F), cfg, opt.kvh_temperature);
+    f.write(frame.data(), frame.size());
     ++k;
   }
   f.close();
@@ -100,68 +79,19 @@ std::size_t write_kvh(const SensorStreams& st, const std::string& dir, const Wir
 
 void write_gnss(const Scenario& sc, const SensorStreams& st, const std::string& dir, const WireOptions& opt,
                 WireCounts& c) {
-  using namespace drivers::nmea;
   Out f(dir, "gnss.nmea");
-  const TalkerId gp = TalkerId::from("GP");
-
   auto epoch = [&](std::int64_t t_ns, const nav::GnssPosition* p, const nav::GnssVelocity* v) {
-    const WireUtc u = wire_utc(opt.utc_start_unix_ns + t_ns);
-    std::optional<LatLon> pos;
-    if (p) pos = LatLon{p->antenna.lat_rad * kRadToDeg, std::remainder(p->antenna.lon_rad * kRadToDeg, 360.0)};
-
-    Gga gga;
-    gga.talker = gp;
-    gga.utc = u.tod;
-    gga.position = pos;
-    if (p) {
-      gga.fix_quality = static_cast<std::uint8_t>(p->fix_quality > 0 ? p->fix_quality : 1);
-      if (p->satellites >= 0) gga.satellites = static_cast<std::uint32_t>(p->satellites);
-      if (p->hdop >= 0.0) gga.hdop = p->hdop;
-      gga.alt_msl_m = p->antenna.h_m;
-      gga.geoid_sep_m = 0.0;
-    } else {
-      gga.fix_quality = 0;
-      gga.satellites = 0;
+    std::optional<nav::Vec3> velocity_n_mps;
+    if (p && v) velocity_n_mps = v->v_n_mps;
+    std::string text;
+    try {
+      text = gnss_epoch(opt.utc_start_unix_ns + t_ns, p, velocity_n_mps, WithVtg::no);
+    } catch (const std::runtime_error& e) {
+      throw std::runtime_error(std::string("navsim export --wire: ") + e.what() + " at t = " +
+                               std::to_string(static_cast<double>(t_ns) * 1e-9) + " s");
     }
-    put_nmea(f, encode(gga), "GGA", t_ns, c.nmea_sentences);
-
-    Rmc rmc;
-    rmc.talker = gp;
-    rmc.utc = u.tod;
-    rmc.valid = p != nullptr;
-    rmc.position = pos;
-    rmc.date = u.date;
-    rmc.mode = p ? 'A' : 'N';
-    if (p && v) {
-      const double vn = v->v_n_mps.x(), ve = v->v_n_mps.y();
-      rmc.speed_mps = std::hypot(vn, ve);
-      double course = std::atan2(ve, vn) * kRadToDeg;
-      if (course < 0.0) course += 360.0;
-      rmc.course_deg = course;
-    }
-    put_nmea(f, encode(rmc), "RMC", t_ns, c.nmea_sentences);
-
-    if (p) {
-      Gst gst;
-      gst.talker = gp;
-      gst.utc = u.tod;
-      const double sn = p->sigma_ned_m.x(), se = p->sigma_ned_m.y();
-      gst.sigma_major_m = std::max(sn, se);
-      gst.sigma_minor_m = std::min(sn, se);
-      gst.orientation_deg = sn >= se ? 0.0 : 90.0;
-      gst.sigma_lat_m = sn;
-      gst.sigma_lon_m = se;
-      gst.sigma_alt_m = p->sigma_ned_m.z();
-      put_nmea(f, encode(gst), "GST", t_ns, c.nmea_sentences);
-    }
-
-    Zda zda;
-    zda.talker = gp;
-    zda.utc = u.tod;
-    zda.date = u.date;
-    zda.zone_hours = 0;
-    zda.zone_minutes = 0;
-    put_nmea(f, encode(zda), "ZDA", t_ns, c.nmea_sentences);
+    f.write(text);
+    c.nmea_sentences += static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
     if (p) ++c.gnss_fixes;
     else ++c.gnss_no_fix;
   };
@@ -193,41 +123,19 @@ std::size_t write_dvl(const Scenario& sc, const SensorStreams& st, const std::st
   const double period_ms = sc.dvl.rate_hz > 0.0 ? 1000.0 / sc.dvl.rate_hz : 0.0;
   std::int64_t prev_ns = -1;
   for (const nav::DvlVelocity& d : st.dvl) {
-    drivers::dvl::WlVelocity w;
-    w.velocity_mps = {d.v_d_mps.x(), d.v_d_mps.y(), d.v_d_mps.z()};
-    w.velocity_valid = d.valid;
-    w.has_covariance = true;
-    if (d.valid) {
-      if (d.has_covariance) {
-        for (int r = 0; r < 3; ++r)
-          for (int col = 0; col < 3; ++col) w.covariance_m2ps2[static_cast<std::size_t>(r * 3 + col)] = d.cov_d(r, col);
-      } else {
-        const double sigma = sc.dvl.sigma_fraction_of_speed * d.v_d_mps.norm() + sc.dvl.sigma_floor_mps;
-        for (std::size_t k = 0; k < 3; ++k) w.covariance_m2ps2[k * 4] = sigma * sigma;
-      }
-      w.fom_mps = std::sqrt(std::max({w.covariance_m2ps2[0], w.covariance_m2ps2[4], w.covariance_m2ps2[8]}));
-    }
-    if (d.altitude_m >= 0.0) w.altitude_m = d.altitude_m;
-    w.time_since_last_ms = prev_ns < 0 ? period_ms : static_cast<double>(d.t_valid.ns - prev_ns) * 1e-6;
+    const double since_ms = prev_ns < 0 ? period_ms : static_cast<double>(d.t_valid.ns - prev_ns) * 1e-6;
     prev_ns = d.t_valid.ns;
-    const WireUtc u = wire_utc(opt.utc_start_unix_ns + d.t_valid.ns);
-    w.time_of_validity_us = static_cast<std::uint64_t>(u.unix_us);
-    w.time_of_transmission_us = static_cast<std::uint64_t>(u.unix_us);  // DVL latency not modelled
-    w.tracking_mode = drivers::dvl::TrackingMode::bottom;
-    f.write(drivers::dvl::encode_wl_velocity(w));
+    // The export carries no DVL latency: validity and transmission are the report's time.
+    const std::int64_t utc_ns = opt.utc_start_unix_ns + d.t_valid.ns;
+    f.write(dvl_report(d, sc.dvl, utc_ns, utc_ns, since_ms));
   }
   f.close();
   return st.dvl.size();
 }
 
 std::size_t write_depth(const SensorStreams& st, const std::string& dir) {
-  const drivers::depth::DepthConfig cfg = wire_depth_config();
   Out f(dir, "depth.prvat");
-  for (const nav::Depth& d : st.depth) {
-    drivers::depth::Prvat m;
-    m.pressure_pa = drivers::depth::pressure_from_depth_pa(d.depth_m, cfg);
-    f.write(drivers::depth::encode_prvat(m));
-  }
+  for (const nav::Depth& d : st.depth) f.write(depth_sentence(d));
   f.close();
   return st.depth.size();
 }

@@ -14,7 +14,8 @@
 //   dvl.jsonl     Water Linked DVL-A50 JSON "velocity" reports (drivers/dvl encoder), one per DVL
 //                 sample: vx vy vz (DVL frame), velocity_valid, fom and a diagonal covariance from
 //                 the DVL spec (sigma = fraction * |v| + floor per axis; both 0 on invalid
-//                 reports), altitude -1 (not simulated), time = ms since the previous report,
+//                 reports), altitude above the scenario's flat seabed ([dvl] water_depth_m; none
+//                 when 0), time = ms since the previous report,
 //                 time_of_validity = time_of_transmission = the UTC time in Unix microseconds.
 //   depth.prvat   Valeport $PRVAT, one per depth sample: pressure (absolute, dbar, DepthConfig
 //                 defaults: wire_depth_config()) from the depth, no altitude field.

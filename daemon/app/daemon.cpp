@@ -63,7 +63,6 @@ drivers::LogFn transport_log() {
   return [](std::string_view line) { log::info("{}", line); };
 }
 
-std::chrono::milliseconds ms(double s) { return std::chrono::milliseconds(static_cast<long>(s * 1000.0)); }
 
 /// One sensor's live plumbing: the byte transport (or pulse reader) feeding its channel.
 struct LiveSensor {
@@ -195,7 +194,9 @@ void Daemon::open_byte_sensor(std::size_t i) {
     sensors_[i].channel->on_chunk(c);
     nav_.wake();
   };
-  const drivers::BackoffOptions backoff{ms(s.transport.reconnect_initial_s), ms(s.transport.reconnect_max_s)};
+  // The back-off is configured in the vehicle's seconds; under a simulation time scale the wall-clock
+  // timers run that much faster, so a reconnect takes the same simulated time at any speed.
+  const drivers::BackoffOptions backoff{time_.wall_ms(s.transport.reconnect_initial_s), time_.wall_ms(s.transport.reconnect_max_s)};
   switch (s.transport.kind) {
     case TransportKind::serial: {
       auto t = std::make_shared<drivers::SerialTransport>(

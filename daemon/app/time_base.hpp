@@ -3,6 +3,8 @@
 // faster; rates, latencies and the clock model then stay physically consistent). Every stamp
 // navd takes (transport chunks, PPS edges, timers' "now") goes through this one object.
 #pragma once
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 
@@ -22,6 +24,13 @@ class TimeBase {
   double scale() const { return scale_; }
   /// A duration on the nav time base as wall-clock (monotonic) ns.
   std::int64_t to_wall_duration(std::int64_t nav_ns) const { return static_cast<std::int64_t>(static_cast<double>(nav_ns) / scale_); }
+  /// A duration in the vehicle's seconds as a wall-clock timer's milliseconds, at least 1 ms (an
+  /// Asio timer of 0 would spin).
+  std::chrono::milliseconds wall_ms(double nav_s) const {
+    const double wall_ms = nav_s * 1000.0 / scale_;
+    if (!(wall_ms >= 1.0)) return std::chrono::milliseconds(1);
+    return std::chrono::milliseconds(static_cast<std::int64_t>(std::min(wall_ms, 1e12)));
+  }
 
  private:
   double scale_;

@@ -2,7 +2,6 @@
 add_library(sim_emulate STATIC
   emulate_options.cpp
   moored_truth.cpp
-  wire_messages.cpp
   playlist.cpp
   pty_port.cpp
   dvl_tcp_server.cpp

@@ -24,7 +24,7 @@
 #include "sim/emulate/pps_sender.hpp"
 #include "sim/emulate/pty_port.hpp"
 #include "sim/emulate/truth_files.hpp"
-#include "sim/emulate/wire_messages.hpp"
+#include "sim/wire_messages.hpp"
 #include "sim/sensor_streams.hpp"
 #include "sim/wire_export.hpp"
 
@@ -177,6 +177,7 @@ int run_emulator(const EmulateOptions& opt) {
         if (ping >= lock_lost_from_ns && ping < lock_lost_until_ns) {
           d.valid = false;  // sim/aiding_models.cpp's encoding of a lost bottom lock
           d.v_d_mps.setZero();
+          d.altitude_m = -1.0;
         }
         dvl.broadcast(dvl_report(d, sc.dvl, utc_start_ns + ping, utc_start_ns + st.dvl[i].t_valid.ns, since_ms));
         break;

@@ -4,3 +4,8 @@ add_executable(daemon_core_test
   "${CMAKE_CURRENT_LIST_DIR}/core_queue_test.cpp")
 target_link_libraries(daemon_core_test PRIVATE navd_core sim GTest::gtest_main navd_warnings)
 gtest_discover_tests(daemon_core_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS daemon)
+
+# The time base of navd (daemon/app/time_base.hpp), header-only.
+add_executable(daemon_time_base_test "${CMAKE_CURRENT_LIST_DIR}/time_base_test.cpp")
+target_link_libraries(daemon_time_base_test PRIVATE navd_app GTest::gtest_main navd_warnings)
+gtest_discover_tests(daemon_time_base_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS daemon)

@@ -400,6 +400,11 @@ TEST_F(EmulateProcess, SensorsSpeakTheirProtocolsWithTheScenariosValues) {
           for (int a = 0; a < 3; ++a)
             EXPECT_NEAR(v->velocity_mps[static_cast<std::size_t>(a)], ex.st.dvl[i].v_d_mps[a], 1e-6);
           EXPECT_EQ(v->velocity_valid, ex.st.dvl[i].valid);
+          // The altitude above the scenario's seabed goes out as simulated (absent without lock).
+          EXPECT_EQ(v->altitude_m.has_value(), ex.st.dvl[i].altitude_m >= 0.0);
+          if (v->altitude_m) {
+            EXPECT_NEAR(*v->altitude_m, ex.st.dvl[i].altitude_m, 1e-9);
+          }
           ++compared;
         }
     });

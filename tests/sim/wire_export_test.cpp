@@ -276,7 +276,15 @@ TEST_F(WireExport, DvlJsonDecodesToTheDvlCsv) {
       EXPECT_GT(v[k].fom_mps, 0.0);
       EXPECT_NEAR(v[k].covariance_m2ps2[0], v[k].fom_mps * v[k].fom_mps, 1e-15);
     }
-    EXPECT_FALSE(v[k].altitude_m);  // altitude is not simulated: sent as -1
+    if (valid) {
+      // The default seabed 40 m below the surface; the head 1 m below the IMU of a vehicle on
+      // the surface, lever arm turned by roll and pitch and the vehicle heaving: within 1 m.
+      ASSERT_TRUE(v[k].altitude_m) << k;
+      EXPECT_EQ(*v[k].altitude_m, e.st.dvl[k].altitude_m) << k;
+      EXPECT_NEAR(*v[k].altitude_m, 39.0, 1.0) << k;
+    } else {
+      EXPECT_FALSE(v[k].altitude_m) << k;  // no bottom lock, no altitude: sent as -1
+    }
   }
   EXPECT_GE(invalid, 10u);  // 40..45 s bottom-lock loss plus dropouts
   EXPECT_LT(invalid, csv.size());

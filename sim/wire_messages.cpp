@@ -1,4 +1,4 @@
-#include "sim/emulate/wire_messages.hpp"
+#include "sim/wire_messages.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -14,7 +14,7 @@
 #include "drivers/nmea/encoder.hpp"
 #include "sim/wire_export.hpp"
 
-namespace sim::emulate {
+namespace sim {
 
 namespace {
 
@@ -24,7 +24,7 @@ std::uint64_t unix_us(std::int64_t unix_ns) { return static_cast<std::uint64_t>(
 
 void append(std::string& out, const drivers::nmea::Encoded& e, const char* what) {
   if (!e.ok())
-    throw std::runtime_error(std::string("navsim emulate: NMEA encoder refused ") + what + ": " +
+    throw std::runtime_error(std::string("NMEA encoder refused ") + what + ": " +
                              std::string(drivers::reject_reason_name(e.error)));
   out.append(e.text());
 }
@@ -39,14 +39,14 @@ std::array<std::uint8_t, drivers::kKvhLenA> kvh_frame(const nav::ImuSample& s, s
   raw.seq = static_cast<std::uint8_t>(seq & 0x7F);
   raw.temperature = temperature_c;
   std::array<std::uint8_t, drivers::kKvhMaxFrameLen> buf{};
-  if (drivers::kvh_encode(raw, buf) != drivers::kKvhLenA) throw std::runtime_error("navsim emulate: KVH encoder failed");
+  if (drivers::kvh_encode(raw, buf) != drivers::kKvhLenA) throw std::runtime_error("KVH encoder failed");
   std::array<std::uint8_t, drivers::kKvhLenA> out{};
   std::copy_n(buf.begin(), out.size(), out.begin());
   return out;
 }
 
 std::string gnss_epoch(std::int64_t utc_unix_ns, const nav::GnssPosition* fix,
-                       const std::optional<nav::Vec3>& velocity_n_mps) {
+                       const std::optional<nav::Vec3>& velocity_n_mps, WithVtg with_vtg) {
   using namespace drivers::nmea;
   const TalkerId gp = TalkerId::from("GP");
   const WireUtc u = wire_utc(utc_unix_ns);
@@ -87,12 +87,14 @@ std::string gnss_epoch(std::int64_t utc_unix_ns, const nav::GnssPosition* fix,
   rmc.course_deg = course_deg;
   append(out, encode(rmc), "RMC");
 
-  Vtg vtg;
-  vtg.talker = gp;
-  vtg.course_true_deg = course_deg;
-  vtg.speed_mps = speed_mps;
-  vtg.mode = fix ? 'A' : 'N';
-  append(out, encode(vtg), "VTG");
+  if (with_vtg == WithVtg::yes) {
+    Vtg vtg;
+    vtg.talker = gp;
+    vtg.course_true_deg = course_deg;
+    vtg.speed_mps = speed_mps;
+    vtg.mode = fix ? 'A' : 'N';
+    append(out, encode(vtg), "VTG");
+  }
 
   if (fix) {
     Gst gst;
@@ -148,4 +150,4 @@ std::string depth_sentence(const nav::Depth& d) {
   return drivers::depth::encode_prvat(m);
 }
 
-}  // namespace sim::emulate
+}  // namespace sim

@@ -63,7 +63,6 @@ drivers::LogFn transport_log() {
   return [](std::string_view line) { log::info("{}", line); };
 }
 
-
 /// One sensor's live plumbing: the byte transport (or pulse reader) feeding its channel.
 struct LiveSensor {
   std::unique_ptr<SensorChannel> channel;

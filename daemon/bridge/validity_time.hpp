@@ -1,7 +1,7 @@
 // What a bridge returns: the nav:: measurement, with t_valid still unset, plus a hint of how its
 // time of validity is to be found. The bridges are pure and do not know the UTC <-> monotonic
 // mapping; the sensor channel owns the clock model and turns the hint into m.t_valid with
-// resolve_validity() (issue 7 section 3: GNSS fixes from their UTC time through the mapping, the
+// resolve_validity() (docs/daemon.md, "Time of validity": GNSS fixes from their UTC time through the mapping, the
 // Water Linked DVL from its time_of_validity when its clock is trusted, every other sensor from
 // its receive stamp minus a configured latency).
 #pragma once

@@ -1,4 +1,4 @@
-// Options of `navsim emulate` (issue 8 section 1): the scenario flags of `navsim run` plus the
+// Options of `navsim emulate` (docs in sim/README.md): the scenario flags of `navsim run` plus the
 // emulator's own. Every time below is simulated time; --speed N divides the wall-clock time of
 // each by N.
 #pragma once

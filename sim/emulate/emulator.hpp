@@ -1,5 +1,5 @@
 // `navsim emulate`: the simulated vehicle played in real time (or --speed N times faster) on
-// real transports (issue 8 section 1).
+// real transports.
 //   1. builds the scenario, the truth (moored_truth.hpp) and every sensor stream
 //      (sim::generate_streams), and the send schedule (playlist.hpp);
 //   2. opens the sensors: ptys DIR/imu, DIR/gnss, DIR/depth (pty_port.hpp), the DVL's TCP

@@ -29,6 +29,7 @@
 #include "sim/emulate/control_command.hpp"
 #include "sim/emulate/dvl_tcp_server.hpp"
 #include "sim/emulate/pty_port.hpp"
+#include "tests/sim/emulate_test_io.hpp"
 
 namespace {
 
@@ -38,20 +39,8 @@ using namespace std::chrono_literals;
 using sim::emulate::ControlCommand;
 using sim::emulate::FaultKind;
 using sim::emulate::Stream;
-
-std::string temp_dir() {
-  std::string t = (fs::temp_directory_path() / "emulate_faults_test.XXXXXX").string();
-  if (!::mkdtemp(t.data())) return {};
-  return t;
-}
-
-struct TempDir {
-  std::string path = temp_dir();
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
+using emulate_test::connect_tcp;
+using emulate_test::open_tty;
 
 bool wait_until(const std::function<bool()>& pred, std::chrono::milliseconds timeout) {
   const auto end = Clock::now() + timeout;
@@ -60,31 +49,6 @@ bool wait_until(const std::function<bool()>& pred, std::chrono::milliseconds tim
     std::this_thread::sleep_for(10ms);
   }
   return pred();
-}
-
-int open_tty(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
-  if (fd >= 0) {
-    termios t{};
-    if (::tcgetattr(fd, &t) == 0) {
-      ::cfmakeraw(&t);
-      ::tcsetattr(fd, TCSANOW, &t);
-    }
-  }
-  return fd;
-}
-
-int connect_tcp(std::uint16_t port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = htons(port);
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
-    ::close(fd);
-    return -1;
-  }
-  return fd;
 }
 
 /// What arrives on fd within `wall`; stops at end-of-file or an error (*ended says which).
@@ -155,7 +119,7 @@ TEST(EmulateControlCommand, RefusesBadLinesWithAReason) {
 // ---- the parts, in process ---------------------------------------------------------------------
 
 TEST(EmulatePtyPort, HangUpEndsTheReadersStreamAndReopenServesTheSameLink) {
-  TempDir dir;
+  emulate_test::TempDir dir("emulate_faults_test");
   ASSERT_FALSE(dir.path.empty());
   const std::string link = dir.path + "/imu";
   sim::emulate::PtyPort port(link);
@@ -271,13 +235,8 @@ class EmulateFaultProcess : public ::testing::Test {
     std::ofstream f(dir_.path + "/control");
     f << line << "\n" << std::flush;
   }
-  std::string stderr_text() const {
-    std::ifstream f(dir_.path + "/emulate.stderr");
-    std::stringstream ss;
-    ss << f.rdbuf();
-    return ss.str();
-  }
-  TempDir dir_;
+  std::string stderr_text() const { return emulate_test::slurp(dir_.path + "/emulate.stderr"); }
+  emulate_test::TempDir dir_{"emulate_faults_test"};
   pid_t pid_ = -1;
   std::uint16_t dvl_port_ = 0;
 };
@@ -338,7 +297,9 @@ TEST_F(EmulateFaultProcess, ImuPtyHangsUpAndComesBackAtTheSameLink) {
 TEST_F(EmulateFaultProcess, DvlServerStopsAndListensAgainOnItsPort) {
   const int client = connect_tcp(dvl_port_);
   ASSERT_GE(client, 0);
-  EXPECT_FALSE(read_for(client, 500ms).empty());
+  // The first report within 5 s of wall time (0.05 s at 10x when the machine is idle).
+  std::string first;
+  EXPECT_TRUE(wait_until([&] { return !(first += read_for(client, 100ms)).empty(); }, 5s)) << stderr_text();
   command("close dvl 20");  // 2 s wall
   bool ended = false;
   read_for(client, 3000ms, &ended);

@@ -39,12 +39,17 @@
 #include "sim/emulate/pps_sender.hpp"
 #include "sim/sensor_streams.hpp"
 #include "sim/wire_export.hpp"
+#include "tests/sim/emulate_test_io.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using Bytes = std::vector<std::uint8_t>;
 using Clock = std::chrono::steady_clock;
+using emulate_test::bind_udp;
+using emulate_test::connect_tcp;
+using emulate_test::open_tty;
+using emulate_test::slurp;
 
 constexpr double kSpeed = 20.0;
 constexpr double kMooredS = 10.0;
@@ -61,12 +66,6 @@ sim::Scenario scenario() {
   o.misalignment_deg = {1.5, -0.5, 2.0};
   o.scale_factor = 0.01;
   return sim::build_scenario(o);
-}
-
-std::string temp_dir() {
-  std::string t = (fs::temp_directory_path() / "emulate_test.XXXXXX").string();
-  if (!::mkdtemp(t.data())) return {};
-  return t;
 }
 
 struct Child {
@@ -118,44 +117,6 @@ bool wait_for(pid_t pid, int* status, std::chrono::seconds timeout) {
   return false;
 }
 
-int open_tty(const std::string& path) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_NOCTTY | O_NONBLOCK | O_CLOEXEC);
-  if (fd >= 0) {
-    termios t{};
-    if (::tcgetattr(fd, &t) == 0) {
-      ::cfmakeraw(&t);
-      ::tcsetattr(fd, TCSANOW, &t);
-    }
-  }
-  return fd;
-}
-
-int connect_tcp(std::uint16_t port) {
-  const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = htons(port);
-  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
-    ::close(fd);
-    return -1;
-  }
-  return fd;
-}
-
-int bind_udp(std::uint16_t port) {
-  const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_CLOEXEC, 0);
-  sockaddr_in a{};
-  a.sin_family = AF_INET;
-  a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  a.sin_port = htons(port);
-  if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
-    ::close(fd);
-    return -1;
-  }
-  return fd;
-}
-
 /// Reads every fd for `seconds` of wall-clock time; datagram fds keep message boundaries.
 std::map<int, std::vector<Bytes>> capture(const std::vector<int>& fds, double seconds) {
   std::map<int, std::vector<Bytes>> got;
@@ -180,13 +141,6 @@ Bytes joined(const std::vector<Bytes>& chunks) {
   return all;
 }
 
-std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
 /// t_s of the last complete row of truth.csv (-1 if none).
 double last_truth_time_s(const std::string& path) {
   std::ifstream f(path);
@@ -208,7 +162,7 @@ struct Expected {
 class EmulateProcess : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = temp_dir();
+    dir_ = emulate_test::temp_dir("emulate_test");
     ASSERT_FALSE(dir_.empty());
     std::vector<std::string> args = {NAVSIM_EXE, "emulate", "--speed", "20", "--moored-s", "10", "--run-dir", dir_,
                                      "--dvl-port", "0", "--nmea-port", "0"};

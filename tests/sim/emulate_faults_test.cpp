@@ -29,6 +29,8 @@
 #include "sim/emulate/control_command.hpp"
 #include "sim/emulate/dvl_tcp_server.hpp"
 #include "sim/emulate/pty_port.hpp"
+#include "tests/common/read_file.hpp"
+#include "tests/common/temp_dir.hpp"
 #include "tests/sim/emulate_test_io.hpp"
 
 namespace {
@@ -119,9 +121,9 @@ TEST(EmulateControlCommand, RefusesBadLinesWithAReason) {
 // ---- the parts, in process ---------------------------------------------------------------------
 
 TEST(EmulatePtyPort, HangUpEndsTheReadersStreamAndReopenServesTheSameLink) {
-  emulate_test::TempDir dir("emulate_faults_test");
-  ASSERT_FALSE(dir.path.empty());
-  const std::string link = dir.path + "/imu";
+  test_support::TempDir dir("emulate_faults_test");
+  ASSERT_FALSE(dir.path().empty());
+  const std::string link = dir.path() + "/imu";
   sim::emulate::PtyPort port(link);
   const int reader = open_tty(link);
   ASSERT_GE(reader, 0);
@@ -200,15 +202,15 @@ constexpr double kSpeed = 10.0;
 class EmulateFaultProcess : public ::testing::Test {
  protected:
   void SetUp() override {
-    ASSERT_FALSE(dir_.path.empty());
+    ASSERT_FALSE(dir_.path().empty());
     pid_ = ::fork();
     if (pid_ == 0) {
-      const int e = ::open((dir_.path + "/emulate.stderr").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+      const int e = ::open((dir_.path() + "/emulate.stderr").c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
       if (e >= 0) ::dup2(e, 2);
       const int o = ::open("/dev/null", O_WRONLY);
       if (o >= 0) ::dup2(o, 1);
       std::vector<std::string> args = {NAVSIM_EXE,  "emulate",    "--trajectory", "traj03", "--speed", "10",
-                                       "--moored-s", "5",         "--run-dir",    dir_.path, "--dvl-port", "0",
+                                       "--moored-s", "5",         "--run-dir",    dir_.path(), "--dvl-port", "0",
                                        "--nmea-port", "0",        "--pps-port",   "0"};
       std::vector<char*> argv;
       for (std::string& a : args) argv.push_back(a.data());
@@ -217,8 +219,8 @@ class EmulateFaultProcess : public ::testing::Test {
       ::_exit(127);
     }
     ASSERT_GT(pid_, 0);
-    ASSERT_TRUE(wait_until([&] { return fs::exists(dir_.path + "/navd.toml"); }, 120s)) << stderr_text();
-    const navd::ConfigResult r = navd::load_config(dir_.path + "/navd.toml");
+    ASSERT_TRUE(wait_until([&] { return fs::exists(dir_.path() + "/navd.toml"); }, 120s)) << stderr_text();
+    const navd::ConfigResult r = navd::load_config(dir_.path() + "/navd.toml");
     ASSERT_TRUE(r.config.has_value());
     for (const navd::SensorOptions& s : r.config->sensors)
       if (s.kind == navd::SensorKind::dvl) dvl_port_ = s.transport.port;
@@ -232,11 +234,11 @@ class EmulateFaultProcess : public ::testing::Test {
     }
   }
   void command(const std::string& line) {
-    std::ofstream f(dir_.path + "/control");
+    std::ofstream f(dir_.path() + "/control");
     f << line << "\n" << std::flush;
   }
-  std::string stderr_text() const { return emulate_test::slurp(dir_.path + "/emulate.stderr"); }
-  emulate_test::TempDir dir_{"emulate_faults_test"};
+  std::string stderr_text() const { return test_support::read_file(dir_.path() + "/emulate.stderr"); }
+  test_support::TempDir dir_{"emulate_faults_test"};
   pid_t pid_ = -1;
   std::uint16_t dvl_port_ = 0;
 };
@@ -276,7 +278,7 @@ TEST_F(EmulateFaultProcess, LockLossReportsInvalidVelocityThenValidAgain) {
 }
 
 TEST_F(EmulateFaultProcess, ImuPtyHangsUpAndComesBackAtTheSameLink) {
-  const std::string link = dir_.path + "/imu";
+  const std::string link = dir_.path() + "/imu";
   const int reader = open_tty(link);
   ASSERT_GE(reader, 0);
   EXPECT_FALSE(read_for(reader, 300ms).empty());

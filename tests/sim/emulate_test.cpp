@@ -39,6 +39,8 @@
 #include "sim/emulate/pps_sender.hpp"
 #include "sim/sensor_streams.hpp"
 #include "sim/wire_export.hpp"
+#include "tests/common/read_file.hpp"
+#include "tests/common/temp_dir.hpp"
 #include "tests/sim/emulate_test_io.hpp"
 
 namespace {
@@ -49,7 +51,6 @@ using Clock = std::chrono::steady_clock;
 using emulate_test::bind_udp;
 using emulate_test::connect_tcp;
 using emulate_test::open_tty;
-using emulate_test::slurp;
 
 constexpr double kSpeed = 20.0;
 constexpr double kMooredS = 10.0;
@@ -196,14 +197,14 @@ Child EmulateProcess::child_;
 std::string EmulateProcess::ready_line_;
 
 TEST_F(EmulateProcess, ReadyLineNamesTheRunDirectoryAndTheFilesExist) {
-  ASSERT_EQ(ready_line_, "navsim emulate: ready, run dir " + fs::canonical(dir_).string()) << slurp(dir_ + "/emulate.stderr");
+  ASSERT_EQ(ready_line_, "navsim emulate: ready, run dir " + fs::canonical(dir_).string()) << test_support::read_file(dir_ + "/emulate.stderr");
   for (const char* link : {"imu", "gnss", "depth"}) {
     EXPECT_TRUE(fs::is_symlink(dir_ + "/" + link)) << link;
     EXPECT_EQ(fs::read_symlink(dir_ + "/" + link).string().rfind("/dev/pts/", 0), 0u) << link;
   }
   EXPECT_TRUE(fs::is_regular_file(dir_ + "/truth.csv"));
   EXPECT_TRUE(fs::is_directory(dir_ + "/state"));
-  const nlohmann::json truth = nlohmann::json::parse(slurp(dir_ + "/truth.json"));
+  const nlohmann::json truth = nlohmann::json::parse(test_support::read_file(dir_ + "/truth.json"));
   ASSERT_EQ(truth.at("misalignment_deg").size(), 3u);
   EXPECT_NEAR(truth["misalignment_deg"][0].get<double>(), 1.5, 1e-12);
   EXPECT_NEAR(truth["misalignment_deg"][1].get<double>(), -0.5, 1e-12);

@@ -1,6 +1,6 @@
-// What the emulator's tests use to reach its transports as navd would: a private temporary
-// directory, a pty opened raw and non-blocking, a TCP client and a UDP receiver on loopback, and
-// a whole file read back.
+// What the emulator's tests use to reach its transports as navd would: a pty opened raw and
+// non-blocking, a TCP client and a UDP receiver on loopback (and a run directory that outlives a
+// test, for a suite's shared emulator).
 #pragma once
 #include <arpa/inet.h>
 #include <fcntl.h>
@@ -12,10 +12,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
-#include <system_error>
 
 namespace emulate_test {
 
@@ -25,18 +22,6 @@ inline std::string temp_dir(const std::string& prefix) {
   if (!::mkdtemp(t.data())) return {};
   return t;
 }
-
-/// A temporary directory removed with everything in it when the owner goes.
-struct TempDir {
-  explicit TempDir(const std::string& prefix) : path(temp_dir(prefix)) {}
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  ~TempDir() {
-    std::error_code ec;
-    if (!path.empty()) std::filesystem::remove_all(path, ec);
-  }
-  std::string path;
-};
 
 /// The pty at path, read-only, raw (no line discipline: KVH frames are binary), non-blocking.
 inline int open_tty(const std::string& path) {
@@ -79,14 +64,6 @@ inline int bind_udp(std::uint16_t port) {
     return -1;
   }
   return fd;
-}
-
-/// The whole file ("" if it cannot be read).
-inline std::string slurp(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
 }
 
 }  // namespace emulate_test

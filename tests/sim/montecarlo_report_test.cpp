@@ -19,30 +19,17 @@
 #include "sim/report_gnuplot.hpp"
 #include "sim/report_json.hpp"
 
+#include "tests/common/read_file.hpp"
+#include "tests/common/temp_dir.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-class TempDir {
- public:
-  TempDir() {
-    std::string t = (fs::temp_directory_path() / "navsim_montecarlo_report.XXXXXX").string();
-    if (::mkdtemp(t.data())) path_ = t;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    if (!path_.empty()) fs::remove_all(path_, ec);
-  }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
+using test_support::read_file;
+struct TempDir : test_support::TempDir {
+  TempDir() : test_support::TempDir("navsim_montecarlo_report") {}
 };
-
-std::string read_all(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-}
 
 void write_all(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
 
@@ -161,7 +148,7 @@ TEST(RunsCsv, RejectsWhatItDidNotWrite) {
   ASSERT_FALSE(tmp.path().empty());
   const std::string p = tmp.path() + "/runs.csv";
   sim::write_runs_csv(p, rows(description(1)));
-  const std::string good = read_all(p);
+  const std::string good = read_file(p);
   const std::string header = good.substr(0, good.find('\n') + 1);
   const std::string line = good.substr(header.size(), good.find('\n', header.size()) + 1 - header.size());
   auto with = [&](const std::string& text) {
@@ -242,7 +229,7 @@ TEST(MonteCarloMerge, JoinsShardsAndChecksThem) {
   const std::vector<std::string> shards = write_shards("s", 4);
   EXPECT_EQ(sim::merge_montecarlo_shards(shards, d + "/merged"), all.size());
   for (const char* f : {"montecarlo.json", "runs.csv", "summary.json", "summary.md", "plots.gp"})
-    EXPECT_TRUE(read_all(d + "/whole/" + std::string(f)) == read_all(d + "/merged/" + std::string(f))) << f;
+    EXPECT_TRUE(read_file(d + "/whole/" + std::string(f)) == read_file(d + "/merged/" + std::string(f))) << f;
   EXPECT_EQ(sim::read_description_json(d + "/merged/montecarlo.json"), whole);
 
   // A shard of another run (other master seed).
@@ -258,14 +245,14 @@ TEST(MonteCarloMerge, JoinsShardsAndChecksThem) {
   EXPECT_NE(error_of([&] { sim::merge_montecarlo_shards({shards[0], thirds[1]}, d + "/m"); }).find("but"),
             std::string::npos);
   // A run whose seed is not the one of its index.
-  std::string csv = read_all(shards[1] + "/runs.csv");
+  std::string csv = read_file(shards[1] + "/runs.csv");
   const std::string seed = std::to_string(sim::montecarlo_run_seed(9, "traj01", 1));
   csv.replace(csv.find(seed), seed.size(), "12345");
   write_all(shards[1] + "/runs.csv", csv);
   EXPECT_NE(error_of([&] { sim::merge_montecarlo_shards(shards, d + "/m"); }).find("traj01 run 1 has seed 12345"),
             std::string::npos);
   // A run in the wrong shard, a missing run.
-  write_all(shards[1] + "/runs.csv", read_all(shards[0] + "/runs.csv"));
+  write_all(shards[1] + "/runs.csv", read_file(shards[0] + "/runs.csv"));
   EXPECT_NE(error_of([&] { sim::merge_montecarlo_shards(shards, d + "/m"); }).find("does not belong to shard 2/4"),
             std::string::npos);
   const std::string header = csv.substr(0, csv.find('\n') + 1);

@@ -11,30 +11,17 @@
 #include <string>
 #include <unistd.h>
 
+#include "tests/common/read_file.hpp"
+#include "tests/common/temp_dir.hpp"
+
 namespace fs = std::filesystem;
 
 namespace {
 
-class TempDir {
- public:
-  TempDir() {
-    std::string t = (fs::temp_directory_path() / "navsim_montecarlo_shard.XXXXXX").string();
-    if (::mkdtemp(t.data())) path_ = t;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    if (!path_.empty()) fs::remove_all(path_, ec);
-  }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
+using test_support::read_file;
+struct TempDir : test_support::TempDir {
+  TempDir() : test_support::TempDir("navsim_montecarlo_shard") {}
 };
-
-std::string read_all(const fs::path& p) {
-  std::ifstream f(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-}
 
 std::set<std::string> file_names(const fs::path& dir) {
   std::set<std::string> names;
@@ -46,7 +33,7 @@ std::set<std::string> file_names(const fs::path& dir) {
 int navsim(const std::string& args, const std::string& err_file, std::string* err = nullptr) {
   const std::string cmd = std::string(NAVSIM_EXE) + " " + args + " 2> '" + err_file + "'";
   const int rc = std::system(cmd.c_str());
-  if (err) *err = read_all(err_file);
+  if (err) *err = read_file(err_file);
   return rc;
 }
 
@@ -58,34 +45,34 @@ TEST(MonteCarloShards, MergeOfThreeShardsIsByteIdenticalToOneRun) {
   TempDir tmp;
   ASSERT_FALSE(tmp.path().empty());
   const std::string d = tmp.path(), log = d + "/stderr.txt";
-  ASSERT_EQ(navsim(kRun + " --out '" + d + "/whole'", log), 0) << read_all(log);
+  ASSERT_EQ(navsim(kRun + " --out '" + d + "/whole'", log), 0) << read_file(log);
   // Shards written in an order other than their index, merged in yet another.
   for (const int i : {3, 1, 2})
     ASSERT_EQ(navsim(kRun + " --shard " + std::to_string(i) + "/3 --out '" + d + "/shard" + std::to_string(i) + "'", log), 0)
-        << read_all(log);
+        << read_file(log);
   for (const int i : {1, 2, 3}) {
     EXPECT_TRUE(fs::exists(d + "/shard" + std::to_string(i) + "/partial_summary.json"));
     EXPECT_FALSE(fs::exists(d + "/shard" + std::to_string(i) + "/summary.json"));  // a shard is not the run
   }
   ASSERT_EQ(navsim("montecarlo-merge '" + d + "/shard2' '" + d + "/shard3' '" + d + "/shard1' --out '" + d + "/merged'", log),
             0)
-      << read_all(log);
+      << read_file(log);
 
   const std::set<std::string> whole = file_names(d + "/whole");
   for (const char* f : {"montecarlo.json", "runs.csv", "summary.json", "summary.md", "plots.gp"})
     EXPECT_TRUE(whole.count(f)) << f;
   EXPECT_EQ(file_names(d + "/merged"), whole);
   for (const std::string& f : whole)  // PNGs too, when gnuplot drew them
-    EXPECT_TRUE(read_all(d + "/whole/" + f) == read_all(d + "/merged/" + f)) << f << " differs";
+    EXPECT_TRUE(read_file(d + "/whole/" + f) == read_file(d + "/merged/" + f)) << f << " differs";
 
   // 12 runs + header, each run in exactly one shard.
-  std::istringstream csv(read_all(d + "/whole/runs.csv"));
+  std::istringstream csv(read_file(d + "/whole/runs.csv"));
   std::size_t lines = 0;
   for (std::string l; std::getline(csv, l);) ++lines;
   EXPECT_EQ(lines, 13u);
   std::size_t shard_lines = 0;
   for (const int i : {1, 2, 3}) {
-    std::istringstream s(read_all(d + "/shard" + std::to_string(i) + "/runs.csv"));
+    std::istringstream s(read_file(d + "/shard" + std::to_string(i) + "/runs.csv"));
     for (std::string l; std::getline(s, l);) ++shard_lines;
   }
   EXPECT_EQ(shard_lines, 12u + 3u);
@@ -104,7 +91,7 @@ TEST(MonteCarloShards, CommandLineRejectsBadShardsAndIncompleteMerges) {
   EXPECT_FALSE(fs::exists(d + "/x"));
 
   const std::string two = " --runs 1 --trajectories traj01 --duration-s 10 --quiet";
-  ASSERT_EQ(navsim("montecarlo --set 1" + two + " --shard 1/2 --out '" + d + "/a'", log), 0) << read_all(log);
+  ASSERT_EQ(navsim("montecarlo --set 1" + two + " --shard 1/2 --out '" + d + "/a'", log), 0) << read_file(log);
   EXPECT_NE(navsim("montecarlo-merge '" + d + "/a' --out '" + d + "/m'", log, &err), 0);
   EXPECT_NE(err.find("shard(s) 2 of 2 missing"), std::string::npos) << err;
   EXPECT_NE(navsim("montecarlo-merge '" + d + "/a' '" + d + "/a' --out '" + d + "/m'", log, &err), 0);

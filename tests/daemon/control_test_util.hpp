@@ -22,6 +22,7 @@
 #include "daemon/control/control_server.hpp"
 #include "protocol/history.hpp"
 #include "protocol/status.hpp"
+#include "tests/common/temp_dir.hpp"
 
 namespace navd::test {
 
@@ -151,21 +152,8 @@ class FakeHandler : public ControlHandler {
 };
 
 /// A private directory, removed at the end.
-class TempDir {
- public:
-  TempDir() {
-    char tmpl[] = "/tmp/navd_ctl_XXXXXX";
-    const char* p = ::mkdtemp(tmpl);
-    path_ = p != nullptr ? p : "";
-  }
-  ~TempDir() {
-    std::error_code ec;
-    if (!path_.empty()) std::filesystem::remove_all(path_, ec);
-  }
-  const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
+struct TempDir : test_support::TempDir {
+  TempDir() : test_support::TempDir("navd_ctl") {}
 };
 
 /// The server on its own io thread; run_on_io executes on that thread and waits.

@@ -11,17 +11,14 @@
 #include "drivers/common/crc.hpp"
 #include "drivers/depth/keller.hpp"
 #include "drivers/depth/prvat.hpp"
+#include "tests/drivers/nmea_sentence_text.hpp"
 
 using namespace drivers;
 using namespace drivers::depth;
 
 namespace {
 
-std::string with_cs(std::string_view body) {
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "*%02X\r\n", nmea::checksum(body));
-  return "$" + std::string(body) + buf;
-}
+using test_support::with_cs;
 
 struct Out {
   std::vector<DepthMessage> msgs;

@@ -13,17 +13,14 @@
 
 #include "drivers/nmea/encoder.hpp"
 #include "drivers/nmea/parser.hpp"
+#include "tests/drivers/nmea_sentence_text.hpp"
 
 using namespace drivers;
 using namespace drivers::nmea;
 
 namespace {
 
-std::string with_cs(std::string_view body) {
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "*%02X\r\n", checksum(body));
-  return "$" + std::string(body) + buf;
-}
+using test_support::with_cs;
 
 struct Parsed {
   std::vector<Message> msgs;

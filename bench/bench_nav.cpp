@@ -57,7 +57,7 @@ void BM_MechanizationOnly(benchmark::State& state) {
 }
 BENCHMARK(BM_MechanizationOnly);
 
-/// Mechanization + covariance propagation (F applied block-sparsely every sample, P formed
+/// Mechanization + covariance propagation (F integrated every sample, Phi and P formed
 /// every covariance_interval_s), no updates.
 void BM_PropagateStep(benchmark::State& state) {
   const Recorded& r = recorded();

@@ -11,6 +11,7 @@ add_library(nav STATIC
   imu_sample_check.cpp
   increment_corrections.cpp
   inertial_alignment.cpp
+  local_gravity.cpp
   measurement_models.cpp
   motion_alignment.cpp
   navigator.cpp

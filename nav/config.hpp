@@ -166,7 +166,7 @@ struct NavigatorConfig {
   double position_reset_after_s = 10.0;
   double max_latency_s = 1.5;             ///< oldest measurement applied at its time of validity
   std::size_t history_capacity = 1024;    ///< state history ring (>= max_latency * IMU rate)
-  double covariance_interval_s = 0.05;    ///< P propagated with an accumulated transition matrix
+  double covariance_interval_s = 0.05;    ///< P propagated with the transition of the integrated F
   double dvl_misalignment_process_radps = 0.0;  ///< random walk on calibration states (0 = constant)
   double dvl_scale_process_per_s = 0.0;
   /// An IMU outage (samples lost: the time jumped further than the next sample's increments

@@ -3,8 +3,16 @@
 // accelerometer bias) are coupled by F; every other state (DVL calibration, GNSS error, DVL time
 // offset, DVL bias, lever arm) is a random constant or a first-order Gauss-Markov process on its
 // own, so its transition is the scalar exp(-T/tau) (1 for a constant). Phi is therefore
-// block-diagonal: a dense 15x15 block accumulated every IMU sample and a diagonal formed
-// analytically when P is formed.
+// block-diagonal: a dense 15x15 block and a diagonal, both formed when P is formed.
+//
+// The coupled block: every IMU sample only adds F dt to the integral A = sum F dt (ten 3x3
+// blocks); when P is formed, Phi_c = exp(A) to third order, I + A (I + A/2 (I + A/3)). This
+// differs from the time-ordered product of the samples' transitions by the commutator terms
+// 1/2 sum_{j>k} [F_j, F_k] dt^2 only, which vanish for a constant F and are of order
+// |F| |dF/dt| T^3 (T = covariance_interval_s); the per-sample first-order product
+// prod (I + F_k dt) instead misses 1/n of the F^2 T^2 / 2 term for n samples, so the integral
+// is at least as accurate and costs 3 block-sparse products per interval instead of n.
+// The bias rows of Phi_c are diagonal (F has only -1/tau there), which form() uses.
 #pragma once
 #include "nav/error_model.hpp"
 #include "nav/state_index.hpp"
@@ -16,17 +24,18 @@ class CovariancePropagator {
   /// The decays of the uncoupled states (-1/tau, 0 for a constant), taken from the taus.
   explicit CovariancePropagator(const ErrorModelTaus& taus);
 
-  /// Phi <- Phi + F Phi dt on the coupled block (the uncoupled diagonal needs only the elapsed time).
+  /// A <- A + F dt on the coupled block (the uncoupled diagonal needs only the elapsed time).
   void accumulate(const ErrorModelBlocks& blocks, double dt_s);
   /// Time accumulated since the last form().
   double elapsed_s() const { return elapsed_s_; }
   /// P <- Phi (P + Qc T/2) Phi^T + Qc T/2 (trapezoidal Q_d, Qc diagonal), symmetric by
-  /// construction; then Phi <- I. Nothing to do when no time has elapsed.
+  /// construction; then A <- 0. Nothing to do when no time has elapsed.
   void form(StateMat& P, const StateVec& qc);
   void restart();
 
  private:
   static constexpr int kUncoupled = sx::kN - kCoupledStates;
+  ErrorModelBlocks integral_;  ///< A = sum F dt since the last form(), block by block
   CoupledMat phi_;
   CoupledMat scratch_;
   Eigen::Matrix<double, kUncoupled, 1> decay_;  ///< -1/tau per uncoupled state

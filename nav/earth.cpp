@@ -17,12 +17,18 @@ Earth::Earth()
       omega_ie_radps_(GeographicLib::Constants::WGS84_omega()),
       gravity_(GeographicLib::NormalGravity::WGS84()) {}
 
-Radii Earth::radii(double lat_rad) const {
+Radii Earth::radii(double lat_rad) const { return radii_from_sin(std::sin(lat_rad)); }
+
+Radii Earth::radii_from_sin(double s) const {
   // Groves (2013) eqs. 2.105-2.106.
-  const double s = std::sin(lat_rad);
   const double w2 = 1.0 - e2_ * s * s;
   const double w = std::sqrt(w2);
   return Radii{a_m_ * (1.0 - e2_) / (w2 * w), a_m_ / w};
+}
+
+LatitudeTerms Earth::latitude_terms(double lat_rad) const {
+  const double s = std::sin(lat_rad), c = std::cos(lat_rad);
+  return LatitudeTerms{lat_rad, s, c, s / c, radii_from_sin(s)};
 }
 
 Vec3 Earth::gravity_n(double lat_rad, double h_m) const {
@@ -48,8 +54,10 @@ Mat3 Earth::gravity_jacobian_ned(double lat_rad, double h_m) const {
   return J;
 }
 
-Radii Earth::radii_latitude_derivative(double lat_rad) const {
-  const double s = std::sin(lat_rad), c = std::cos(lat_rad);
+Radii Earth::radii_latitude_derivative(double lat_rad) const { return radii_latitude_derivative(latitude_terms(lat_rad)); }
+
+Radii Earth::radii_latitude_derivative(const LatitudeTerms& l) const {
+  const double s = l.sin, c = l.cos;
   const double w2 = 1.0 - e2_ * s * s;
   const double w = std::sqrt(w2);
   return Radii{3.0 * a_m_ * (1.0 - e2_) * e2_ * s * c / (w2 * w2 * w), a_m_ * e2_ * s * c / (w2 * w)};
@@ -59,10 +67,19 @@ Vec3 Earth::omega_ie_n(double lat_rad) const {
   return Vec3(omega_ie_radps_ * std::cos(lat_rad), 0.0, -omega_ie_radps_ * std::sin(lat_rad));
 }
 
+Vec3 Earth::omega_ie_n(const LatitudeTerms& l) const {
+  return Vec3(omega_ie_radps_ * l.cos, 0.0, -omega_ie_radps_ * l.sin);
+}
+
 Vec3 Earth::omega_en_n(double lat_rad, double h_m, const Vec3& v) const {
   const Radii r = radii(lat_rad);
   const double re = r.prime_vertical_m + h_m;
   return Vec3(v.y() / re, -v.x() / (r.meridian_m + h_m), -v.y() * std::tan(lat_rad) / re);
+}
+
+Vec3 Earth::omega_en_n(const LatitudeTerms& l, double h_m, const Vec3& v) const {
+  const double re = l.radii.prime_vertical_m + h_m;
+  return Vec3(v.y() / re, -v.x() / (l.radii.meridian_m + h_m), -v.y() * l.tan / re);
 }
 
 Vec3 Earth::ned_from_geodetic(const Geodetic& o, const Geodetic& p) const {

@@ -20,6 +20,13 @@ struct Radii {
   double prime_vertical_m; ///< R_N (east-west curvature), at the ellipsoid surface
 };
 
+/// The functions of latitude the mechanization and the error model need, from one sine and
+/// cosine (each 100 Hz step needs several of them at the same latitude).
+struct LatitudeTerms {
+  double lat_rad, sin, cos, tan;
+  Radii radii;
+};
+
 class Earth {
  public:
   /// The one shared WGS84 instance (immutable, thread-safe to read).
@@ -31,6 +38,7 @@ class Earth {
   double omega_ie_radps() const { return omega_ie_radps_; }
 
   Radii radii(double lat_rad) const;
+  LatitudeTerms latitude_terms(double lat_rad) const;
 
   /// Normal gravity (gravitation + centrifugal) in NED at (lat, h), m/s^2.
   Vec3 gravity_n(double lat_rad, double h_m) const;
@@ -42,11 +50,14 @@ class Earth {
   Mat3 gravity_jacobian_ned(double lat_rad, double h_m) const;
   /// d R_M / d lat and d R_N / d lat (m/rad), from the closed forms of radii().
   Radii radii_latitude_derivative(double lat_rad) const;
+  Radii radii_latitude_derivative(const LatitudeTerms& l) const;
 
   /// Earth rotation rate expressed in NED at latitude lat.
   Vec3 omega_ie_n(double lat_rad) const;
+  Vec3 omega_ie_n(const LatitudeTerms& l) const;
   /// Transport rate (rotation of NED w.r.t. Earth) for velocity v_n at (lat, h).
   Vec3 omega_en_n(double lat_rad, double h_m, const Vec3& v_n_mps) const;
+  Vec3 omega_en_n(const LatitudeTerms& l, double h_m, const Vec3& v_n_mps) const;
 
   /// NED offset (m) of p relative to origin (exact, via ECEF; GeographicLib::LocalCartesian).
   Vec3 ned_from_geodetic(const Geodetic& origin, const Geodetic& p) const;
@@ -57,6 +68,7 @@ class Earth {
 
  private:
   Earth();
+  Radii radii_from_sin(double sin_lat) const;
   double a_m_, f_, e2_, omega_ie_radps_;
   GeographicLib::NormalGravity gravity_;
 };

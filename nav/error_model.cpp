@@ -8,10 +8,11 @@ double decay(double tau_s) { return tau_s > 0 ? -1.0 / tau_s : 0.0; }
 
 ErrorModelBlocks error_model_blocks(const ErrorModelPoint& p, const ErrorModelTaus& taus) {
   const Earth& earth = Earth::wgs84();
-  const double lat = p.position.lat_rad, h = p.position.h_m;
-  const Radii rad = earth.radii(lat);
+  const double h = p.position.h_m;
+  const LatitudeTerms lat = earth.latitude_terms(p.position.lat_rad);  // one sin/cos for every term below
+  const Radii& rad = lat.radii;
   const double rm = rad.meridian_m + h, rn = rad.prime_vertical_m + h;
-  const double tl = std::tan(lat), sl = std::sin(lat), cl = std::cos(lat);
+  const double tl = lat.tan, sl = lat.sin, cl = lat.cos;
   const double W = earth.omega_ie_radps();
   const Vec3& v = p.v_n_mps;
   const double vn = v.x(), ve = v.y(), vd = v.z();
@@ -97,7 +98,8 @@ namespace {
 template <int N, class Mat>
 void multiply_ins_rows(const ErrorModelBlocks& b, const Mat& M, Mat& out) {
   using namespace sx;
-  out.template block<3, N>(kPos, 0).noalias() = b.rr * M.template block<3, N>(kPos, 0) + M.template block<3, N>(kVel, 0);
+  out.template block<3, N>(kPos, 0).noalias() = b.rr * M.template block<3, N>(kPos, 0);
+  out.template block<3, N>(kPos, 0).noalias() += b.rv * M.template block<3, N>(kVel, 0);  // I for F, T I for its integral
   out.template block<3, N>(kVel, 0).noalias() = b.vr * M.template block<3, N>(kPos, 0);
   out.template block<3, N>(kVel, 0).noalias() += b.vv * M.template block<3, N>(kVel, 0);
   out.template block<3, N>(kVel, 0).noalias() += b.vphi * M.template block<3, N>(kAtt, 0);

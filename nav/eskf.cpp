@@ -176,14 +176,10 @@ StepStatus EskfCore::propagate(const ImuSample& s) {
   if (taus_.dvl_sound_speed_tau_s > 0)
     current_.dvl_sound_speed_scale *= std::exp(-dt / taus_.dvl_sound_speed_tau_s);
 
-  // The gravity gradient changes by ~1e-3 per 10 km: refresh it only when the vehicle moved.
-  if (std::fabs(after.position.lat_rad - gravity_jacobian_at_.lat_rad) > 1e-4 ||
-      std::fabs(after.position.h_m - gravity_jacobian_at_.h_m) > 10.0) {
-    gravity_jacobian_at_ = after.position;
-    gravity_jacobian_ = Earth::wgs84().gravity_jacobian_ned(after.position.lat_rad, after.position.h_m);
-  }
+  // The gravity gradient changes by ~1e-3 per 10 km: the mechanization's, taken at its gravity
+  // reference (refreshed every 10 m of height, 200 m of latitude; nav/local_gravity.hpp), serves.
   const ErrorModelPoint point{after.position, after.v_n_mps, after.q_n_b.toRotationMatrix(), ins_.specific_force_n_mps2(),
-                              gravity_jacobian_};
+                              ins_.gravity_jacobian_ned()};
   covariance_.accumulate(error_model_blocks(point, taus_), dt);
   if (covariance_.elapsed_s() >= cfg_.covariance_interval_s || unseen_s > 0.0) flush_covariance();
   if (unseen_s > 0.0) {
@@ -334,8 +330,19 @@ void EskfCore::inject(const StateVec& dx) {
   const Earth& earth = Earth::wgs84();
   const Vec3 dr = dx.segment<3>(kPos), dv = dx.segment<3>(kVel);
   const Quat dq = quat_from_rotvec(dx.segment<3>(kAtt));
+  // dr in metres becomes one geodetic increment, taken at the present and applied to every
+  // stored state of the latency window too: those lie within metres of the present, where the
+  // radii of curvature differ by < 1e-6 relative (10 m of height over 6.4e6 m) and cos L by
+  // tan L * 5e-7 (3 m north; 3e-5 at 89 deg), i.e. < 30 um on a metre-sized correction, and the
+  // window (~150 states) needs no trigonometry per state.
+  const Geodetic& now = current_.nav.position;
+  const Geodetic moved = earth.displace(now, dr);
+  const double dlat_rad = moved.lat_rad - now.lat_rad, dh_m = moved.h_m - now.h_m;
+  const double dlon_rad = wrap_pi(moved.lon_rad - now.lon_rad);
   auto correct = [&](NavState& s) {
-    s.position = earth.displace(s.position, dr);
+    s.position.lat_rad += dlat_rad;
+    s.position.lon_rad = wrap_pi(s.position.lon_rad + dlon_rad);
+    s.position.h_m += dh_m;
     s.v_n_mps += dv;
     s.q_n_b = (dq * s.q_n_b).normalized();
   };

@@ -3,10 +3,10 @@
 // calibration estimates; the filter keeps only the error covariance P. After every accepted
 // update the error estimate is fed back into the whole values and reset to zero.
 //
-// Cost control: F is applied to the 15 coupled INS states only and accumulated into their
-// transition matrix over covariance_interval_s; P = Phi P Phi^T + Qd is then formed once per
-// interval and before every update, with the other states' scalar transitions applied
-// analytically (nav/covariance.hpp).
+// Cost control: F of the 15 coupled INS states is integrated over covariance_interval_s and
+// their transition exp(sum F dt) formed once per interval and before every update, with
+// P = Phi P Phi^T + Qd and the other states' scalar transitions applied analytically
+// (nav/covariance.hpp).
 //
 // Latency: every IMU step stores the nominal state in a fixed ring; a measurement stamped in
 // the past is predicted from the stored state nearest its time of validity (within one IMU
@@ -110,8 +110,6 @@ class EskfCore {
   Vec3 prev_avg_rate_ = Vec3::Zero();
   Vec3 prev2_avg_rate_ = Vec3::Zero();
   int rate_samples_ = 0;  ///< interval averages held (0..2) for the rate at the interval's end
-  Mat3 gravity_jacobian_ = Mat3::Zero();
-  Geodetic gravity_jacobian_at_{1e9, 0.0, 0.0};  ///< forces a first evaluation
 };
 
 }  // namespace nav

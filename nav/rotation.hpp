@@ -58,6 +58,7 @@ inline Vec3 euler_from_dcm(const Mat3& C) {
 
 /// Wraps an angle to (-pi, pi].
 inline double wrap_pi(double a) {
+  if (a > -M_PI && a <= M_PI) return a;  // the usual case, without the cost of remainder()
   a = std::remainder(a, 2.0 * M_PI);
   return a <= -M_PI ? a + 2.0 * M_PI : a;
 }

@@ -6,6 +6,7 @@ void Strapdown::reset(const NavState& s) {
   state_ = s;
   state_.q_n_b.normalize();
   corrector_.reset();
+  gravity_.reset();
   f_n_.setZero();
 }
 
@@ -15,22 +16,21 @@ struct NavRates {
   Vec3 omega_ie_n, omega_en_n, g_n;
 };
 
-NavRates nav_rates(const Earth& earth, const Geodetic& p, const Vec3& v_n) {
-  return NavRates{earth.omega_ie_n(p.lat_rad), earth.omega_en_n(p.lat_rad, p.h_m, v_n),
-                  earth.gravity_n(p.lat_rad, p.h_m)};
+NavRates nav_rates(const Earth& earth, LocalGravity& gravity, const LatitudeTerms& lat, double h_m, const Vec3& v_n) {
+  return NavRates{earth.omega_ie_n(lat), earth.omega_en_n(lat, h_m, v_n), gravity.at(lat.lat_rad, h_m)};
 }
 
 /// Position after dt with constant velocity v_mid (height first, then latitude, then longitude,
-/// each with the mid-interval values of the previous ones: second-order accurate).
-Geodetic integrate_position(const Earth& earth, const Geodetic& p, const Vec3& v_mid, double dt) {
+/// each with the mid-interval values of the previous ones: second-order accurate). lat0 holds
+/// the functions of p's latitude.
+Geodetic integrate_position(const Earth& earth, const Geodetic& p, const LatitudeTerms& lat0, const Vec3& v_mid,
+                            double dt) {
   Geodetic q = p;
   q.h_m = p.h_m - v_mid.z() * dt;
   const double h_mid = 0.5 * (p.h_m + q.h_m);
-  const Radii r0 = earth.radii(p.lat_rad);
-  q.lat_rad = p.lat_rad + v_mid.x() / (r0.meridian_m + h_mid) * dt;
-  const double lat_mid = 0.5 * (p.lat_rad + q.lat_rad);
-  const Radii rm = earth.radii(lat_mid);
-  q.lon_rad = wrap_pi(p.lon_rad + v_mid.y() / ((rm.prime_vertical_m + h_mid) * std::cos(lat_mid)) * dt);
+  q.lat_rad = p.lat_rad + v_mid.x() / (lat0.radii.meridian_m + h_mid) * dt;
+  const LatitudeTerms mid = earth.latitude_terms(0.5 * (p.lat_rad + q.lat_rad));
+  q.lon_rad = wrap_pi(p.lon_rad + v_mid.y() / ((mid.radii.prime_vertical_m + h_mid) * mid.cos) * dt);
   return q;
 }
 
@@ -48,7 +48,8 @@ void Strapdown::step(Time t, const Increments& inc) {
   const Mat3 C0 = state_.q_n_b.toRotationMatrix();
 
   // Predictor with start-of-interval rates, corrector with mid-interval rates.
-  NavRates r = nav_rates(earth, p0, v0);
+  const LatitudeTerms lat0 = earth.latitude_terms(p0.lat_rad);
+  NavRates r = nav_rates(earth, gravity_, lat0, p0.h_m, v0);
   Vec3 v1 = v0;
   Vec3 dv_f_n = Vec3::Zero();
   Vec3 zeta = Vec3::Zero();
@@ -59,15 +60,15 @@ void Strapdown::step(Time t, const Increments& inc) {
     v1 = v0 + dv_f_n + (r.g_n - (2.0 * r.omega_ie_n + r.omega_en_n).cross(v_mid_guess)) * dt;
     if (pass == 0) {
       const Vec3 v_mid = 0.5 * (v0 + v1);
-      const Geodetic p_mid = integrate_position(earth, p0, v_mid, 0.5 * dt);
-      r = nav_rates(earth, p_mid, v_mid);
+      const Geodetic p_mid = integrate_position(earth, p0, lat0, v_mid, 0.5 * dt);
+      r = nav_rates(earth, gravity_, earth.latitude_terms(p_mid.lat_rad), p_mid.h_m, v_mid);
     }
   }
   // Coriolis re-evaluated with the corrected mid velocity.
   const Vec3 v_mid = 0.5 * (v0 + v1);
   v1 = v0 + dv_f_n + (r.g_n - (2.0 * r.omega_ie_n + r.omega_en_n).cross(v_mid)) * dt;
 
-  state_.position = integrate_position(earth, p0, 0.5 * (v0 + v1), dt);
+  state_.position = integrate_position(earth, p0, lat0, 0.5 * (v0 + v1), dt);
   state_.v_n_mps = v1;
   // C_n(k)_b(k) = C_n(k)_n(k-1) C_n(k-1)_b(k-1) C_b(k-1)_b(k)
   state_.q_n_b = (quat_from_rotvec(-zeta) * state_.q_n_b * quat_from_rotvec(phi_b)).normalized();

@@ -5,6 +5,7 @@
 #pragma once
 #include "nav/earth.hpp"
 #include "nav/increment_corrections.hpp"
+#include "nav/local_gravity.hpp"
 #include "nav/measurements.hpp"
 
 namespace nav {
@@ -38,10 +39,13 @@ class Strapdown {
   /// frame over each interval: no rotation, coning or sculling term (the comparison test's
   /// baseline). On by default.
   void set_increment_corrections(bool on) { increment_corrections_ = on; }
+  /// d g_n / d(dr) near the current position (for the error model's gravity term).
+  const Mat3& gravity_jacobian_ned() const { return gravity_.jacobian_ned(); }
 
  private:
   NavState state_;
   IncrementCorrector corrector_;
+  LocalGravity gravity_;
   bool increment_corrections_ = true;
   Vec3 f_n_ = Vec3::Zero();
 };

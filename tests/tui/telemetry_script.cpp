@@ -3,6 +3,7 @@
 #include <cmath>
 #include <fstream>
 
+#include "nav/calibration_manager.hpp"
 #include "protocol/reply.hpp"
 
 namespace navd::tui::test {
@@ -16,6 +17,9 @@ constexpr double kLoopRadius_m = 190.0;
 constexpr double kTrue[4] = {0.0, 0.8, 1.6, 0.004};
 constexpr double kPrior[4] = {5.0, 5.0, 5.0, 0.1};
 constexpr double kThreshold[4] = {0.5, 0.2, 0.15, 0.001};
+
+// What navd sends for an instruction: the calibration manager's own code and text.
+protocol::Instruction instruction(nav::PilotInstruction i) { return {nav::code_name(i), nav::to_string(i)}; }
 
 protocol::Status base(double t_s) {
   protocol::Status s;
@@ -143,10 +147,10 @@ ScriptedRun scripted_calibration() {
   ScriptedRun run;
   double t = 100.0;
   // Pre-checks: coarse alignment, then no GNSS, then no bottom lock, then under way.
-  struct Pre { const char* phase; const char* reason; const char* code; const char* text; double speed; };
-  const Pre pre[] = {{"coarse", "ins_not_fine_aligned", "wait_alignment", "wait for the INS fine alignment", 0.0},
-                     {"navigating", "no_gnss", "wait_gnss_fix", "wait for a GNSS fix", 0.0},
-                     {"navigating", "no_bottom_lock", "wait_bottom_lock", "get within DVL range of the bottom", 0.8}};
+  struct Pre { const char* phase; const char* reason; nav::PilotInstruction instruction; double speed; };
+  const Pre pre[] = {{"coarse", "ins_not_fine_aligned", nav::PilotInstruction::WaitAlignment, 0.0},
+                     {"navigating", "no_gnss", nav::PilotInstruction::WaitGnssFix, 0.0},
+                     {"navigating", "no_bottom_lock", nav::PilotInstruction::WaitBottomLock, 0.8}};
   for (const Pre& p : pre)
     for (int k = 0; k < 3; ++k, t += kScriptStep_s) {
       protocol::Status s = base(t);
@@ -154,7 +158,7 @@ ScriptedRun scripted_calibration() {
       s.mode = std::string(p.phase) == "coarse" ? "aligning" : "navigating";
       s.calibration.state = "waiting_for_preconditions";
       s.calibration.reason = p.reason;
-      s.calibration.instruction = {p.code, p.text};
+      s.calibration.instruction = instruction(p.instruction);
       s.calibration.started_t_s = 100.0;
       place(s, 0, 0, 90.0, p.speed);
       if (std::string(p.reason) == "no_gnss") {
@@ -178,14 +182,15 @@ ScriptedRun scripted_calibration() {
   const double loop_s = 2.0 * kPi * kLoopRadius_m / v;
   double north = 0, east = 0, heading = 90.0, distance = 0, port = 0, stbd = 0, loops = 0, vmin = v, vmax = v;
   std::int64_t legs = 0, gaps = 0;
-  struct Leg { const char* code; const char* text; double duration_s; double turn_rate_dps; double speed; };
-  const Leg legs_plan[] = {{"starboard_loop", "make a full loop to starboard", loop_s, 360.0 / loop_s, v},
-                           {"port_loop", "make a full loop to port", loop_s, -360.0 / loop_s, v},
-                           {"straight_leg", "run a straight leg of 300 m", 200.0, 0.0, v},
-                           {"change_speed", "change speed: slow to 0.8 m/s", 160.0, 0.0, 0.8}};
+  struct Leg { nav::PilotInstruction instruction; double duration_s; double turn_rate_dps; double speed; };
+  const Leg legs_plan[] = {{nav::PilotInstruction::StarboardLoop, loop_s, 360.0 / loop_s, v},
+                           {nav::PilotInstruction::PortLoop, loop_s, -360.0 / loop_s, v},
+                           {nav::PilotInstruction::StraightLeg, 200.0, 0.0, v},
+                           {nav::PilotInstruction::ChangeSpeed, 160.0, 0.0, 0.8}};
   bool was_paused = false;
   for (const Leg& leg : legs_plan) {
-    if (std::string(leg.code) == "port_loop") run.first_port_loop = run.lines.size();
+    const std::string code = nav::code_name(leg.instruction);
+    if (code == "port_loop") run.first_port_loop = run.lines.size();
     for (double e = 0; e < leg.duration_s; e += kScriptStep_s, t += kScriptStep_s) {
       heading += leg.turn_rate_dps * kScriptStep_s;
       if (leg.turn_rate_dps > 0) stbd += leg.turn_rate_dps * kScriptStep_s;
@@ -202,19 +207,19 @@ ScriptedRun scripted_calibration() {
       s.calibration.state = "collecting";
       s.calibration.reason = "sigma_above_threshold";
       s.calibration.started_t_s = start;
-      s.calibration.instruction = {leg.code, leg.text};
-      const bool paused = std::string(leg.code) == "port_loop" && e > 100.0 && e < 160.0;
+      s.calibration.instruction = instruction(leg.instruction);
+      const bool paused = code == "port_loop" && e > 100.0 && e < 160.0;
       if (paused) {
         if (!was_paused) run.first_paused = run.first_paused ? run.first_paused : run.lines.size();
         s.calibration.paused = true;
         s.calibration.reason = "no_gnss";
-        s.calibration.instruction = {"wait_gnss_fix", "GNSS lost: keep the pattern, wait for the fix"};
+        s.calibration.instruction = instruction(nav::PilotInstruction::WaitGnssFix);
         s.sensors[1].stale = true;
         s.warnings.push_back("GNSS lost: dead reckoning on the DVL (horizontal sigma 2.2 m)");
       }
       if (was_paused && !paused) ++gaps;
       was_paused = paused;
-      if (std::string(leg.code) == "straight_leg" && e == 0) ++legs;
+      if (code == "straight_leg" && e == 0) ++legs;
       protocol::Manoeuvre& m = s.calibration.manoeuvre;
       m.elapsed_s = t - start;
       m.collecting_s = t - start;
@@ -241,7 +246,7 @@ ScriptedRun scripted_calibration() {
     s.uptime_s = t + 30.0;
     s.calibration.state = "converged";
     s.calibration.reason = "none";
-    s.calibration.instruction = {"review_and_accept", "converged: review the result and accept"};
+    s.calibration.instruction = instruction(nav::PilotInstruction::ReviewAndAccept);
     s.calibration.convergence_time_s = t - start;
     set_parameters(s, t - start, true);
     run.lines.push_back(s);

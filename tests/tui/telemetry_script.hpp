@@ -1,7 +1,8 @@
 // A scripted calibration as navd would report it, for the TUI tests: pre-checks failing one by
 // one (alignment, GNSS, bottom lock), collecting over a starboard loop, a port loop with a GNSS
 // outage, a straight leg and a speed change, then converged with roll not excited. Values are
-// deterministic; they only need to look like navd's (docs/protocol.md), not be a simulation.
+// deterministic; they only need to look like navd's (docs/protocol.md), not be a simulation; the
+// instructions are navd's own (code and text from nav's calibration manager).
 #pragma once
 #include <string>
 #include <vector>

@@ -8,6 +8,8 @@
 #include <fstream>
 #include <string>
 #include <thread>
+#include <utility>
+#include <vector>
 
 namespace navd::tui::test {
 
@@ -33,10 +35,12 @@ class Tmux {
  public:
   Tmux(const std::string& dir, int w, int h, const std::string& locale, const std::string& args)
       : base_(std::string("LC_ALL=") + locale + " " + TMUX_PATH + " -u -S " + quote(dir + "/tmux-" + std::to_string(w) + ".sock")) {
-    const std::string inner = "env LC_ALL=" + locale + " NO_COLOR=1 " + quote(NAVTUI_PATH) + " " + args;
+    inner_ = "env LC_ALL=" + locale + " NO_COLOR=1 " + quote(NAVTUI_PATH) + " " + args + "; sleep 30";
     ok_ = std::system((base_ + " -f /dev/null new-session -d -s t -x " + std::to_string(w) + " -y " + std::to_string(h) + " " +
-                       quote(inner + "; sleep 30")).c_str()) == 0;
+                       quote(inner_)).c_str()) == 0;
   }
+  /// Kill navtui and start it again in the same pane (a pilot whose ssh session dropped).
+  bool respawn() const { return std::system((base_ + " respawn-pane -k -t t " + quote(inner_)).c_str()) == 0; }
   ~Tmux() { std::system((base_ + " kill-server 2>/dev/null").c_str()); }
   Tmux(const Tmux&) = delete;
   Tmux& operator=(const Tmux&) = delete;
@@ -57,24 +61,40 @@ class Tmux {
 
  private:
   std::string base_;
+  std::string inner_;
   bool ok_ = false;
 };
 
+/// The screens a test asserted on, in SCREENS_DIR/screens_<name>.txt and kept for the doc.
 class Screens {
  public:
-  explicit Screens(const std::string& name) : out_(std::string(SCREENS_DIR) + "/screens_" + name + ".txt") {}
-  void add(const std::string& title, const std::string& screen) { out_ << "### " << title << "\n\n```\n" << screen << "```\n\n"; }
+  explicit Screens(const std::string& name) : name_(name), out_(std::string(SCREENS_DIR) + "/screens_" + name + ".txt") {}
+  void add(const std::string& title, const std::string& screen) {
+    out_ << "### " << title << "\n\n```\n" << screen << "```\n\n";
+    out_.flush();
+    shots_.push_back({title, screen});
+  }
+  const std::string& name() const { return name_; }
+  const std::vector<std::pair<std::string, std::string>>& shots() const { return shots_; }
 
  private:
+  std::string name_;
   std::ofstream out_;
+  std::vector<std::pair<std::string, std::string>> shots_;
 };
 
 inline bool has(const std::string& s, const std::string& t) { return s.find(t) != std::string::npos; }
 
-inline bool has_braille(const std::string& s) {
+/// Cells holding a braille glyph with at least one dot (U+2801..U+28FF).
+inline int braille_cells(const std::string& s) {
+  int n = 0;
   for (std::size_t i = 0; i + 2 < s.size(); ++i)
-    if (static_cast<unsigned char>(s[i]) == 0xE2 && (static_cast<unsigned char>(s[i + 1]) & 0xFC) == 0xA0) return true;
-  return false;
+    if (static_cast<unsigned char>(s[i]) == 0xE2 && (static_cast<unsigned char>(s[i + 1]) & 0xFC) == 0xA0 &&
+        !(static_cast<unsigned char>(s[i + 1]) == 0xA0 && static_cast<unsigned char>(s[i + 2]) == 0x80))
+      ++n;
+  return n;
 }
+
+inline bool has_braille(const std::string& s) { return braille_cells(s) > 0; }
 
 }  // namespace navd::tui::test

@@ -4,14 +4,25 @@
 // pilot waits for the pre-checks, starts the calibration with `s y`, watches the instruction
 // change through the figure-eight and the plots grow, and at convergence accepts only gamma and
 // k with `4`, the toggles, Enter and `y`; navd's stored calibration must then hold exactly that:
-// the estimates of gamma and k, the old alpha and beta. Screens go to SCREENS_DIR/screens_system_*.txt.
+// the estimates of gamma and k, the old alpha and beta. Mid-calibration navtui itself is restarted
+// (a dropped ssh session) and draws the plots again from navd's history at once; after the accept a
+// second calibration is started and navd is stopped (SIGTERM) and started again on the same
+// navd.toml: the panes say "reconnecting", then navtui says the calibration in progress was lost
+// (navd keeps it and its history in memory only), navd's history is empty, and what navd keeps on
+// disk, the stored calibration and its history, is shown again. Screens go to
+// SCREENS_DIR/screens_system_*.txt, and with NAVTUI_UPDATE_DOCS=1 into docs/tui.md.
 #include <gtest/gtest.h>
+#include <sys/socket.h>
+#include <sys/un.h>
 
 #include <array>
+#include <cstring>
+#include <iostream>
 #include <regex>
 #include <set>
 #include <vector>
 
+#include "doc_region.hpp"
 #include "e2e_system.hpp"
 #include "tmux_pane.hpp"
 
@@ -21,14 +32,15 @@ namespace {
 using namespace std::chrono_literals;
 using navd_e2e::json;
 using test::has;
+using test::braille_cells;
 using test::has_braille;
 using test::quote;
 using test::Screens;
 using test::Tmux;
 
-/// The instruction code the "Now" panel shows ("> text  [code]"), "" when none is on screen.
+/// The instruction code in the "Now" panel's title ("Now [code]"), "" when none is on screen.
 std::string instruction_code(const std::string& screen) {
-  static const std::regex re(R"(> .*\[([a-z_]+)\])");
+  static const std::regex re(R"(Now \[([a-z_]+)\])");
   std::smatch m;
   return std::regex_search(screen, m, re) ? m[1].str() : std::string();
 }
@@ -61,6 +73,55 @@ std::string columns_from(const std::string& screen, int from_col) {
   return out;
 }
 
+/// navd's `history` result (docs/protocol.md, "History") read from its socket; nullopt when
+/// navd does not answer within a few seconds.
+std::optional<json> navd_history(const std::string& socket_path) {
+  const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0);
+  if (fd < 0) return std::nullopt;
+  sockaddr_un a{};
+  a.sun_family = AF_UNIX;
+  std::strncpy(a.sun_path, socket_path.c_str(), sizeof a.sun_path - 1);
+  std::string line;
+  const std::string request = R"({"protocol":"navd.v1","id":1,"cmd":"history"})" "\n";
+  if (::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) == 0 &&
+      ::send(fd, request.data(), request.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(request.size())) {
+    char buf[65536];
+    pollfd p{fd, POLLIN, 0};
+    while (line.find('\n') == std::string::npos && line.size() < (64u << 20) && ::poll(&p, 1, 5000) > 0) {
+      const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
+      if (n <= 0) break;
+      line.append(buf, static_cast<std::size_t>(n));
+    }
+  }
+  ::close(fd);
+  try {
+    const json j = json::parse(line.substr(0, line.find('\n')));
+    if (j.value("ok", false) && j.contains("result")) return j["result"];
+  } catch (const std::exception&) {
+  }
+  return std::nullopt;
+}
+
+/// With NAVTUI_UPDATE_DOCS=1: this run's screens into docs/tui.md's "system-captures" region.
+void publish(const std::vector<const Screens*>& all) {
+  const char* update = std::getenv("NAVTUI_UPDATE_DOCS");
+  if (!update || std::string(update) != "1") return;
+  std::vector<test::DocCapture> captures;
+  for (const Screens* screens : all) {
+    const std::string size = screens->name().substr(screens->name().find('_') + 1);
+    int n = 0;
+    for (const auto& [title, screen] : screens->shots())
+      captures.push_back({"system-" + size + "-" + std::to_string(++n), "The real system, " + size + ", UTF-8", title, screen});
+  }
+  // This region is an example of one run (times and values differ from run to run): it is
+  // written, never compared.
+  const std::string md = test::captures_markdown(captures);
+  const auto doc = test::read_text(DOCS_TUI_MD);
+  const auto region = doc ? test::find_region(*doc, "system-captures") : std::nullopt;
+  ASSERT_TRUE(region) << DOCS_TUI_MD << " has no system-captures region";
+  std::ofstream(DOCS_TUI_MD, std::ios::binary | std::ios::trunc) << doc->substr(0, region->begin) << md << doc->substr(region->end);
+}
+
 double parameter(const json& values, std::size_t i) {
   return i < 3 ? values["misalignment_deg"][i].get<double>() : values["scale_factor"].get<double>();
 }
@@ -84,9 +145,21 @@ TEST(TuiSystem, PilotCalibratesWithKeysAndTheStoreHoldsWhatWasAccepted) {
   ASSERT_TRUE(small.wait_for("[ok]      INS aligned", 120s)) << small.capture() << sys.logs();
   ASSERT_TRUE(small.wait_for("[ok]      GNSS fix and quality", 30s)) << small.capture();
   ASSERT_TRUE(small.wait_for("[ok]      DVL bottom lock", 30s)) << small.capture();
-  // (No altitude on this line: the simulator sends none, sim/wire_export.hpp; the view model test
-  // shows it from telemetry that has one.)
+  // The DVL's own altitude report (the emulator's Water Linked output over its flat seabed,
+  // sim/wire_export.hpp), as navd passes it on (sensors[].altitude_m).
   std::string s = small.capture();
+  {
+    static const std::regex shown(R"(\[ok\]      DVL bottom lock      bottom lock, altitude ([0-9.]+) m)");
+    std::smatch m;
+    ASSERT_TRUE(std::regex_search(s, m, shown)) << s;
+    const json st = sys.status().value_or(json());
+    double reported = -1.0;
+    for (const auto& x : st.value("sensors", json::array()))
+      if (x.value("kind", "") == "dvl" && x.contains("altitude_m") && x["altitude_m"].is_number()) reported = x["altitude_m"].get<double>();
+    ASSERT_GE(reported, 0.0) << "navd reports no DVL altitude: " << st.dump().substr(0, 600);
+    // Moored in waves the altitude moves by a few decimetres between the screen and the status.
+    EXPECT_NEAR(std::stod(m[1].str()), reported, 2.0) << s;
+  }
   EXPECT_TRUE(has(s, "press s to start one")) << s;
   screens.add("Step 1, pre-checks: aligned, GNSS and bottom lock ok, not yet under way", s);
 
@@ -111,6 +184,8 @@ TEST(TuiSystem, PilotCalibratesWithKeysAndTheStoreHoldsWhatWasAccepted) {
   // The large pane shows the convergence plots next to the instruction: they must grow.
   std::vector<std::string> codes;
   std::string first_plots, last_plots;
+  bool respawned = false;
+  int cells_before_respawn = 0, restored_cells = 0;
   bool converged = false;
   const auto deadline = std::chrono::steady_clock::now() + 150s;
   while (std::chrono::steady_clock::now() < deadline) {
@@ -136,10 +211,31 @@ TEST(TuiSystem, PilotCalibratesWithKeysAndTheStoreHoldsWhatWasAccepted) {
         big.add("Step 2, manoeuvre with the convergence plots (early)", l);
       }
       last_plots = l;
+      // The pilot's ssh session drops and navtui starts again: the plots come back from navd's
+      // history at once, not only from the telemetry that follows. The restored plots have at
+      // least most of the cells they had (the x axis rescales as time goes on, so not exactly
+      // the same cells); a navtui drawing only what it received since it connected has a few
+      // samples, which draw ~150 cells here (TuiViewModel.RestoredPlotsDrawManyMoreCells...:
+      // 148 for one sample against 767 for 41), so the restart waits for plots of 400 cells.
+      const int cells = braille_cells(columns_from(l, 80));
+      if (!respawned && cells >= 400) {
+        respawned = true;
+        ASSERT_TRUE(large.respawn());
+        ASSERT_TRUE(large.wait_for("connected ", 30s)) << large.capture();
+        ASSERT_TRUE(large.wait_for("Calibration 2/4 Manoeuvre")) << large.capture();
+        const std::string again = large.capture();
+        restored_cells = braille_cells(columns_from(again, 80));
+        EXPECT_GE(restored_cells, cells * 3 / 4) << "before the restart of navtui:\n" << l << "after:\n" << again;
+        big.add("navtui restarted mid-calibration: the plots restored from navd's history", again);
+        cells_before_respawn = cells;
+      }
     }
     std::this_thread::sleep_for(250ms);
   }
   ASSERT_TRUE(converged) << small.capture() << sys.logs();
+  EXPECT_TRUE(respawned) << "the plots never had enough cells to restart navtui on";
+  std::cout << "navtui restarted mid-calibration: " << cells_before_respawn << " plot cells before, " << restored_cells
+            << " right after it connected\n";
   big.add("Step 2, manoeuvre with the convergence plots (late)", last_plots);
   // At convergence the instruction turns to the review (step 2 of the large pane shows it).
   large.keys("2");
@@ -217,6 +313,60 @@ TEST(TuiSystem, PilotCalibratesWithKeysAndTheStoreHoldsWhatWasAccepted) {
   ASSERT_TRUE(large.wait_for("History")) << large.capture();
   EXPECT_TRUE(large.wait_for(". . γ k")) << large.capture();  // taken: gamma and k
   big.add("Step 4, the stored calibration and its history", large.capture());
+
+  // A second calibration, and navd stopped (SIGTERM) while it collects.
+  const auto restart_t0 = std::chrono::steady_clock::now();
+  small.keys("s");
+  ASSERT_TRUE(small.wait_for("Restart the calibration?")) << small.capture();
+  small.keys("y");
+  std::optional<json> running;
+  ASSERT_TRUE(navd_e2e::poll_until(
+      [&] {
+        running = navd_history(sys.socket_path());
+        return running && running->value("active", false) && (*running)["parameters"].size() >= 5;
+      },
+      60s))
+      << (running ? running->dump().substr(0, 400) : "no history") << sys.logs();
+  ASSERT_TRUE(large.wait_for("Calibration 2/4 Manoeuvre")) << large.capture();
+  sys.navd().signal(SIGTERM);
+  ASSERT_TRUE(sys.navd().wait_exit(30s)) << sys.logs();
+  EXPECT_TRUE(WIFEXITED(sys.navd().status()) && WEXITSTATUS(sys.navd().status()) == 0) << sys.navd().status() << sys.logs();
+  ASSERT_TRUE(small.wait_for("reconnecting")) << small.capture();
+  screens.add("navd stopped during a calibration: reconnecting", small.capture());
+  ASSERT_TRUE(large.wait_for("reconnecting")) << large.capture();
+  s = large.capture();
+  EXPECT_TRUE(has_braille(columns_from(s, 80))) << s;  // navtui keeps what it drew while navd is away
+  big.add("navd stopped during a calibration: reconnecting, the plots kept", s);
+
+  // The same navd.toml again: what navd kept is on disk only.
+  ASSERT_TRUE(sys.start_navd()) << sys.logs();
+  ASSERT_TRUE(small.wait_for("connected ", 30s)) << small.capture();
+  const auto lost = navd_history(sys.socket_path());
+  ASSERT_TRUE(lost) << sys.logs();
+  EXPECT_FALSE(lost->value("active", true)) << lost->dump();
+  EXPECT_TRUE((*lost)["parameters"].empty() && (*lost)["track"].empty()) << lost->dump().substr(0, 400);
+  const json back = sys.status().value_or(json());
+  ASSERT_TRUE(back.is_object());
+  EXPECT_EQ(back["calibration"].value("mode", ""), "navigate");
+  // The accepted gamma and k, loaded from the file: equal up to the last bit or two of the
+  // file's round trip (radians inside, degrees in the status: one ulp was seen, 1.4274238731829079
+  // against 1.427423873182908).
+  for (std::size_t i = 0; i < 4; ++i)
+    EXPECT_NEAR(parameter(back["calibration"]["stored"], i), parameter(stored, i), 1e-12) << "parameter " << i;
+  EXPECT_EQ(back["calibration"]["store"].value("history", 0), 1);
+  // The wizard went back to the pre-checks by itself, says what happened, and navd aligns again.
+  ASSERT_TRUE(small.wait_for("navd restarted: the calibration in progress was lost")) << small.capture();
+  ASSERT_TRUE(small.wait_for("[not yet] INS aligned")) << small.capture();
+  EXPECT_TRUE(small.wait_for("No calibration running: press s to start one.")) << small.capture();
+  screens.add("navd restarted: the calibration in progress is lost, navd aligns again", small.capture());
+  ASSERT_TRUE(large.wait_for("navd restarted: the calibration in progress was lost")) << large.capture();
+  large.keys("4");
+  ASSERT_TRUE(large.wait_for(". . γ k")) << large.capture();  // the history panel from navd's file
+  EXPECT_TRUE(large.wait_for("No calibration has run since navd started")) << large.capture();
+  big.add("navd restarted: the stored calibration and its history, from navd's file", large.capture());
+  std::cout << "second calibration, navd stopped and started again, navtui reconnected: "
+            << std::chrono::duration<double>(std::chrono::steady_clock::now() - restart_t0).count() << " s wall\n";
+  publish({&screens, &big});
 }
 
 }  // namespace

@@ -3,12 +3,17 @@
 // scripted calibration (telemetry_script.hpp) stepped record by record shows the pre-checks,
 // the instruction changing, the plots growing and convergence; against a fake navd the keys
 // accept only gamma and k, a restart shows "reconnecting" and then the restored plots. Every
-// screen asserted on is written to SCREENS_DIR/screens_<test>.txt (the captures in docs/tui.md).
+// screen asserted on is written to SCREENS_DIR/screens_<test>.txt; the replay's screens must be
+// the view model's text for the same records and keys row for row, which is what docs/tui.md's
+// captures are made of (tests/tui/docs_test.cpp).
 #include <gtest/gtest.h>
 
+#include <sstream>
 #include <thread>
+#include <utility>
 
 #include "fake_navd.hpp"
+#include "model_harness.hpp"
 #include "protocol/parameters.hpp"
 #include "telemetry_script.hpp"
 #include "tmux_pane.hpp"
@@ -22,6 +27,36 @@ using test::has_braille;
 using test::quote;
 using test::Screens;
 using test::Tmux;
+
+/// The rows of a screen that do not depend on where and when it runs: without the header (the
+/// temp file's path) and the stored calibration's age in days (navtui's clock), trailing blank
+/// rows dropped.
+std::string comparable(const std::string& screen) {
+  std::istringstream in(screen);
+  std::vector<std::string> rows;
+  bool header = true;
+  for (std::string row; std::getline(in, row);) {
+    if (std::exchange(header, false)) continue;
+    if (row.find("days ago") != std::string::npos) continue;
+    while (!row.empty() && row.back() == ' ') row.pop_back();
+    rows.push_back(row);
+  }
+  while (!rows.empty() && rows.back().empty()) rows.pop_back();
+  std::string out;
+  for (const std::string& r : rows) out += r + "\n";
+  return out;
+}
+
+/// What the real navtui draws in the pane is the view model's text for the same records and
+/// keys (so the captures docs/tui.md takes from the model are what navtui shows).
+void expect_model_screen(const Tmux& tmux, const test::Harness& model, int w, int h, bool utf8) {
+  const std::string want = comparable(model.screen(w, h, utf8).text);
+  std::string have;
+  const auto deadline = std::chrono::steady_clock::now() + 20s;
+  while (std::chrono::steady_clock::now() < deadline && (have = comparable(tmux.capture())) != want)
+    std::this_thread::sleep_for(50ms);
+  EXPECT_EQ(have, want);
+}
 
 // Step the paused replay so that record `index` is the latest shown.
 struct Stepper {
@@ -44,52 +79,69 @@ void walk_replay(int w, int h, const std::string& locale, const std::string& nam
   Screens screens(name);
   const bool utf8 = locale != "C";
   Stepper step{tmux};
+  test::Harness model;  // the same records and keys through the view model
+  model.conn = test::replaying(file);
 
   step.to(0);
+  model.play(0);
   ASSERT_TRUE(tmux.wait_for("[not yet] INS aligned")) << tmux.capture();
-  EXPECT_TRUE(tmux.wait_for("wait for the INS fine alignment"));
+  EXPECT_TRUE(tmux.wait_for("Wait: INS alignment not finished"));
   screens.add("Step 1, pre-checks: INS still aligning", tmux.capture());
+  expect_model_screen(tmux, model, w, h, utf8);
   step.to(6);
+  model.play(6);
   ASSERT_TRUE(tmux.wait_for("[not yet] DVL bottom lock")) << tmux.capture();
   std::string s = tmux.capture();
   EXPECT_TRUE(has(s, "[ok]      INS aligned"));
   EXPECT_TRUE(has(s, "[ok]      GNSS fix and quality"));
   screens.add("Step 1, pre-checks: waiting for bottom lock", s);
+  expect_model_screen(tmux, model, w, h, utf8);
 
   step.to(run.first_collecting + 40);
-  ASSERT_TRUE(tmux.wait_for("make a full loop to starboard")) << tmux.capture();
+  model.play(run.first_collecting + 40);
+  ASSERT_TRUE(tmux.wait_for("Complete a full starboard loop")) << tmux.capture();
   ASSERT_TRUE(tmux.wait_for("Calibration 2/4 Manoeuvre"));
   s = tmux.capture();
   EXPECT_TRUE(has(s, "Information"));
   EXPECT_EQ(has_braille(s), utf8);
   screens.add("Step 2, manoeuvre: the starboard loop", s);
+  expect_model_screen(tmux, model, w, h, utf8);
 
   step.to(run.first_paused + 2);
+  model.play(run.first_paused + 2);
   ASSERT_TRUE(tmux.wait_for("GNSS lost: estimation paused")) << tmux.capture();
   screens.add("Step 2, paused: GNSS lost during the port loop", tmux.capture());
+  expect_model_screen(tmux, model, w, h, utf8);
 
   step.to(run.first_paused + 30);
-  ASSERT_TRUE(tmux.wait_for("make a full loop to port")) << tmux.capture();
+  model.play(run.first_paused + 30);
+  ASSERT_TRUE(tmux.wait_for("Complete a full port loop")) << tmux.capture();
   s = tmux.capture();
   EXPECT_FALSE(has(s, "estimation paused"));
   screens.add("Step 2, manoeuvre: the port loop, resumed", s);
 
+  expect_model_screen(tmux, model, w, h, utf8);
   tmux.keys("3");
+  handle_key(model.ui, '3', &model.status, model.conn);
   ASSERT_TRUE(tmux.wait_for("Calibration 3/4 Convergence")) << tmux.capture();
   ASSERT_TRUE(tmux.wait_for("NOT CONVERGED"));
   const std::string before = tmux.capture();
   EXPECT_EQ(has_braille(before), utf8);
   screens.add("Step 3, convergence while collecting", before);
+  expect_model_screen(tmux, model, w, h, utf8);
 
   step.to(run.lines.size() - 1);
+  model.play(run.lines.size() - 1);
   ASSERT_TRUE(tmux.wait_for("CONVERGED after")) << tmux.capture();
   s = tmux.capture();
   EXPECT_TRUE(has(s, utf8 ? "α     [--] not excited" : "alpha [--] not excited")) << s;
   EXPECT_TRUE(has(s, "k     [ok] good"));
   EXPECT_NE(s, before);  // the plots grew
   screens.add("Step 3, converged", s);
+  expect_model_screen(tmux, model, w, h, utf8);
 
   tmux.keys("4");
+  for (int key : {int{'4'}, int{'b'}, kKeyEnter}) handle_key(model.ui, key, &model.status, model.conn);
   ASSERT_TRUE(tmux.wait_for("Decision: old vs new")) << tmux.capture();
   tmux.keys("b");
   tmux.keys("Enter");
@@ -98,6 +150,7 @@ void walk_replay(int w, int h, const std::string& locale, const std::string& nam
   s = tmux.capture();
   EXPECT_TRUE(has(s, "[x]    ") && has(s, "[ ]    "));
   screens.add("Step 4, decision (replay: read-only)", s);
+  expect_model_screen(tmux, model, w, h, utf8);
 }
 
 TEST(TuiTmux, ReplayWalksTheWizard80x24Utf8) { walk_replay(80, 24, "C.UTF-8", "replay_80x24_utf8"); }
@@ -181,7 +234,7 @@ TEST(TuiTmux, KeysAcceptOnlyGammaAndKAndARestartRestoresThePlots) {
   EXPECT_EQ(stored.scale_factor, converged.calibration.estimate.scale_factor);
 
   navd.restart(2000ms);
-  ASSERT_TRUE(tmux.wait_for("reconnecting to")) << tmux.capture();
+  ASSERT_TRUE(tmux.wait_for("reconnecting")) << tmux.capture();
   screens.add("navd restarted: reconnecting", tmux.capture());
   ASSERT_TRUE(tmux.wait_for("connected " + dir.path)) << tmux.capture();
   EXPECT_GE(navd.count(protocol::Command::history), 2);

@@ -5,9 +5,12 @@
 
 #include <algorithm>
 #include <bit>
+#include <iostream>
 #include <set>
+#include <sstream>
 
 #include "protocol/parameters.hpp"
+#include "model_harness.hpp"
 #include "telemetry_script.hpp"
 #include "tui/model/canvas.hpp"
 #include "tui/model/format.hpp"
@@ -17,49 +20,10 @@
 namespace navd::tui {
 namespace {
 
+using test::connected;
+using test::Harness;
 using test::scripted_calibration;
-
-struct Shot {
-  Frame frame;
-  std::string text;
-};
-
-Connection connected() {
-  Connection c;
-  c.state = Connection::State::connected;
-  c.source = "/run/navd/navd.sock";
-  return c;
-}
-
-// Play the run up to line `upto` into a store and a UI state, as navtui does.
-struct Harness {
-  test::ScriptedRun run = scripted_calibration();
-  PlotStore store;
-  UiState ui;
-  protocol::Status status;
-  Connection conn = connected();
-  void play(std::size_t upto) {
-    for (std::size_t i = 0; i <= upto && i < run.lines.size(); ++i) {
-      append(store, run.lines[i]);
-      status = run.lines[i];
-      follow(ui, &status);
-    }
-  }
-  Shot screen(int w = 80, int h = 24, bool utf8 = false) const {
-    ViewInputs in;
-    in.status = &status;
-    in.store = &store;
-    in.width = w;
-    in.height = h;
-    in.caps = {utf8, false};
-    in.ui = &ui;
-    in.conn = conn;
-    in.now_unix_s = 1748000000 + 10 * 86400.0;
-    Shot s{build_frame(in), {}};
-    for (const std::string& row : frame_text(s.frame)) s.text += row + "\n";
-    return s;
-  }
-};
+using test::Shot;
 
 bool contains(const std::string& hay, const std::string& needle) { return hay.find(needle) != std::string::npos; }
 
@@ -92,7 +56,7 @@ TEST(TuiViewModel, PrechecksSayWhatIsNotYetOkAndWhy) {
   EXPECT_TRUE(contains(s.text, "Calibration 1/4 Pre-checks"));
   EXPECT_TRUE(contains(s.text, "[not yet] INS aligned")) << s.text;
   EXPECT_TRUE(contains(s.text, "coarse alignment: wait for fine alignment"));
-  EXPECT_TRUE(contains(s.text, "wait for the INS fine alignment"));  // the instruction
+  EXPECT_TRUE(contains(s.text, "> Wait: INS alignment not finished"));  // navd's instruction
   EXPECT_TRUE(contains(s.text, "[not yet] Speed"));
   EXPECT_TRUE(contains(s.text, "[ok]      Time sync"));
   EXPECT_TRUE(contains(s.text, "[ok]      Stored calibration   accepted 10.0 days ago, 2 in history"));
@@ -198,13 +162,15 @@ TEST(TuiViewModel, ManoeuvreFollowsTheInstructionAndNeverShowsFullProgressBefore
   h.play(h.run.first_collecting + 5);
   Shot s = h.screen();
   EXPECT_EQ(h.ui.step, Step::manoeuvre);
-  EXPECT_TRUE(contains(s.text, "make a full loop to starboard  [starboard_loop]")) << s.text;
+  EXPECT_TRUE(contains(s.text, "> Complete a full starboard loop")) << s.text;
+  EXPECT_TRUE(contains(s.text, " Now [starboard_loop] ")) << s.text;
   ASSERT_NE(s.frame.panel("track"), nullptr);
   EXPECT_FALSE(s.frame.panel("track")->plots.empty());
   EXPECT_TRUE(contains(s.text, "suggested figure-eight"));
   h.play(h.run.first_port_loop + 2);
   s = h.screen();
-  EXPECT_TRUE(contains(s.text, "make a full loop to port  [port_loop]"));
+  EXPECT_TRUE(contains(s.text, "> Complete a full port loop"));
+  EXPECT_TRUE(contains(s.text, " Now [port_loop] ")) << s.text;
   // One loop done: its row in the per-loop table (360 deg to starboard).
   EXPECT_TRUE(contains(s.text, "1             0      360     1194")) << s.text;
 
@@ -393,11 +359,11 @@ TEST(TuiViewModel, NoTelemetryYetAndReconnectingAreSaid) {
   in.width = 160;
   in.conn.state = Connection::State::reconnecting;
   in.conn.source = "/tmp/x.sock";
-  in.conn.detail = "navd closed the connection; retry in 500 ms";
+  in.conn.detail = "retry in 500 ms: navd closed the connection";
   const Frame f = build_frame(in);
   std::string text;
   for (const auto& r : frame_text(f)) text += r + "\n";
-  EXPECT_TRUE(contains(text, "reconnecting to /tmp/x.sock (navd closed the connection; retry in 500 ms)")) << text;
+  EXPECT_TRUE(contains(text, "reconnecting to /tmp/x.sock (retry in 500 ms: navd closed the connection)")) << text;
   EXPECT_TRUE(contains(text, "reconnecting to navd..."));
 }
 
@@ -522,6 +488,105 @@ TEST(TuiFormat, FixedWidthAndUnknownValues) {
   EXPECT_EQ(bar(0.5, 4, false), "##..");
   EXPECT_EQ(display_width("αβγ"), 3);
   EXPECT_EQ(truncate("αβγ", 2), "αβ");
+}
+
+TEST(TuiViewModel, ANavdRestartIsSaidAndTheWizardGoesBackToThePreChecks) {
+  Harness h;
+  h.play(h.run.lines.size() - 1);  // converged, navd up for a while
+  ASSERT_EQ(h.ui.step, Step::convergence);
+  EXPECT_FALSE(h.ui.notice);
+  // navd back after a restart: idle, uptime from zero, an empty history.
+  protocol::Status again = h.run.lines[0];
+  again.uptime_s = 3.0;
+  again.calibration.state = "idle";
+  again.calibration.mode = "navigate";
+  restore(h.store, protocol::History{});
+  h.status = again;
+  follow(h.ui, &h.status);
+  ASSERT_TRUE(h.ui.notice);
+  EXPECT_EQ(h.ui.notice->text, "navd restarted: the calibration in progress was lost with it");
+  EXPECT_EQ(h.ui.step, Step::prechecks);  // not the decision: nothing was accepted or rejected
+  EXPECT_TRUE(contains(h.screen().text, "navd restarted: the calibration in progress was lost with it")) << h.screen().text;
+  // navd's history is empty, no calibration has run since it started: no plots of zeros.
+  h.status.calibration.started_t_s = protocol::kUnknown;
+  h.ui.step = Step::decision;
+  const Shot wide = h.screen(160, 48, true);
+  ASSERT_NE(wide.frame.panel("convergence"), nullptr);
+  EXPECT_TRUE(wide.frame.panel("convergence")->plots.empty());
+  EXPECT_TRUE(contains(wide.text, "No calibration has run since navd started: s starts one.")) << wide.text;
+  // Telemetry that goes on from there says nothing new; a restart while idle says just that.
+  h.ui.notice.reset();
+  again.uptime_s = 4.0;
+  follow(h.ui, &again);
+  EXPECT_FALSE(h.ui.notice);
+  again.uptime_s = 1.0;
+  follow(h.ui, &again);
+  ASSERT_TRUE(h.ui.notice);
+  EXPECT_EQ(h.ui.notice->text, "navd restarted");
+}
+
+TEST(TuiFormat, WrapBreaksAtSpacesAndInsideWordsLongerThanALine) {
+  EXPECT_EQ(wrap("one two three", 7), (std::vector<std::string>{"one two", "three"}));
+  EXPECT_EQ(wrap("", 10), (std::vector<std::string>{""}));
+  EXPECT_EQ(wrap("at /var/lib/navd/state/calibration.toml", 12),
+            (std::vector<std::string>{"at", "/var/lib/nav", "d/state/cali", "bration.toml"}));
+  for (const std::string& l : wrap("σ 0.010° α β γ and a few more words than fit", 9)) EXPECT_LE(display_width(l), 9) << l;
+}
+
+// Why the e2e test's navtui restart can tell restored plots from fresh ones by the number of
+// braille cells: one sample draws far fewer cells than a history (the threshold marks alone
+// would not tell them apart if they spanned the plot).
+TEST(TuiViewModel, RestoredPlotsDrawManyMoreCellsThanTheFirstSampleAlone) {
+  Harness h;
+  h.play(h.run.first_collecting + 40);
+  h.ui.step = Step::manoeuvre;
+  auto right_half_cells = [](const std::string& text) {
+    int n = 0;
+    std::istringstream in(text);
+    for (std::string row; std::getline(in, row);) {
+      int col = 0;
+      for (std::size_t i = 0; i < row.size(); ++col) {
+        const unsigned char c = static_cast<unsigned char>(row[i]);
+        const std::size_t len = c < 0x80 ? 1 : (c >> 5) == 6 ? 2 : (c >> 4) == 14 ? 3 : 4;
+        if (col >= 80 && len == 3 && c == 0xE2 && (static_cast<unsigned char>(row[i + 1]) & 0xFC) == 0xA0 &&
+            !(static_cast<unsigned char>(row[i + 1]) == 0xA0 && static_cast<unsigned char>(row[i + 2]) == 0x80))
+          ++n;
+        i += len;
+      }
+    }
+    return n;
+  };
+  const int full = right_half_cells(h.screen(160, 48, true).text);
+  Harness fresh;
+  fresh.ui.step = Step::manoeuvre;
+  fresh.status = h.status;
+  append(fresh.store, fresh.status);
+  follow(fresh.ui, &fresh.status);
+  fresh.ui.step = Step::manoeuvre;
+  const int one = right_half_cells(fresh.screen(160, 48, true).text);
+  std::cout << "convergence plots at 160x48: " << full << " braille cells from 41 samples, " << one << " from one\n";
+  EXPECT_GT(full, 3 * one);
+}
+
+TEST(TuiViewModel, AVerdictFlippingWhileThePilotDecidesKeepsTheDecisionAndCancelsTheConfirmation) {
+  Harness h;
+  h.play(h.run.lines.size() - 1);
+  handle_key(h.ui, '4', &h.status, h.conn);
+  handle_key(h.ui, kKeyEnter, &h.status, h.conn);
+  ASSERT_EQ(h.ui.confirm, Confirm::accept);
+  protocol::Status flip = h.status;
+  flip.calibration.state = "collecting";  // a parameter went back over its threshold
+  follow(h.ui, &flip);
+  EXPECT_EQ(h.ui.step, Step::decision);
+  EXPECT_EQ(h.ui.confirm, Confirm::none);  // confirmed for what the pilot saw: asked again
+  ASSERT_TRUE(h.ui.notice);
+  EXPECT_EQ(h.ui.notice->text, "calibration state changed: confirm again");
+  follow(h.ui, &h.status);  // converged again
+  EXPECT_EQ(h.ui.step, Step::decision);
+  // Looking elsewhere, the wizard follows as before.
+  handle_key(h.ui, '1', &h.status, h.conn);
+  follow(h.ui, &flip);
+  EXPECT_EQ(h.ui.step, Step::manoeuvre);
 }
 
 }  // namespace

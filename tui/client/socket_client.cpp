@@ -33,7 +33,8 @@ void SocketClient::drop(const std::string& why, Clock::time_point now) {
   pending_.clear();
   history_id_ = 0;
   conn_.state = ever_connected_ ? Connection::State::reconnecting : Connection::State::connecting;
-  conn_.detail = why + "; retry in " + std::to_string(retry_.count()) + " ms";
+  // The retry first: on a narrow terminal the header keeps it and gives up the why.
+  conn_.detail = "retry in " + std::to_string(retry_.count()) + " ms: " + why;
   next_attempt_ = now + retry_;
   retry_ = std::min(retry_ * 2, kMaxRetry);
 }

@@ -26,6 +26,33 @@ std::string truncate(const std::string& s, int width) {
   return s;
 }
 
+std::vector<std::string> wrap(const std::string& text, int width) {
+  std::vector<std::string> out;
+  std::string line;
+  auto flush = [&] {
+    out.push_back(line);
+    line.clear();
+  };
+  std::size_t i = 0;
+  while (i < text.size()) {
+    const std::size_t end = std::min(text.find(' ', i), text.size());
+    std::string word = text.substr(i, end - i);
+    i = end == text.size() ? end : end + 1;
+    const int sep = line.empty() ? 0 : 1;
+    if (!line.empty() && display_width(line) + sep + display_width(word) > width) flush();
+    while (width > 0 && display_width(word) > width) {  // longer than a whole line: break it
+      if (!line.empty()) flush();
+      line = truncate(word, width);
+      word = word.substr(line.size());
+      flush();
+    }
+    if (!line.empty()) line += ' ';
+    line += word;
+  }
+  if (!line.empty() || out.empty()) flush();
+  return out;
+}
+
 std::string pad_right(const std::string& s, int width) {
   std::string t = truncate(s, width);
   return t + std::string(static_cast<std::size_t>(std::max(0, width - display_width(t))), ' ');

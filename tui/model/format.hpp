@@ -3,6 +3,7 @@
 #pragma once
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace navd::tui {
 
@@ -10,6 +11,9 @@ namespace navd::tui {
 int display_width(const std::string& s);
 /// Cut to at most `width` columns (on a code point boundary).
 std::string truncate(const std::string& s, int width);
+/// `text` broken at spaces into lines of at most `width` columns (a word longer than that, a
+/// path say, is broken inside); never empty.
+std::vector<std::string> wrap(const std::string& text, int width);
 /// Left-aligned in `width` columns (cut when longer).
 std::string pad_right(const std::string& s, int width);
 std::string pad_left(const std::string& s, int width);

@@ -140,16 +140,22 @@ PanelSpec decision_panel() {
               if (q) l.add(" " + verdict_tag(q->verdict) + " " + verdict_text(q->verdict), verdict_style(q->verdict));
               p.lines.push_back(l);
             }
-            p.lines.emplace_back("");
+            // Under the table: the state, what to do, read-only, the last notice; the spacer and
+            // the hint give way first when rows are short.
+            std::vector<Line> tail;
             const std::string& st = s.calibration.state;
-            if (st == "converged") p.lines.emplace_back("Converged. Tick what to keep (a b g k), Enter to accept, x to reject.", Style::ok);
-            else if (st == "idle") p.lines.emplace_back("No calibration running: s starts one.", Style::dim);
+            if (st == "converged") tail.emplace_back("Converged. Tick what to keep (a b g k), Enter to accept, x to reject.", Style::ok);
+            else if (st == "idle") tail.emplace_back("No calibration running: s starts one.", Style::dim);
             else {
-              p.lines.emplace_back("Not converged: " + reason_text(s.calibration.reason) + ".", Style::warn);
-              p.lines.emplace_back("navd refuses Enter until then; F forces an accept (asks first).", Style::warn);
+              for (const std::string& l : wrap("Not converged: " + reason_text(s.calibration.reason) + ".", inner_w(r)))
+                tail.emplace_back(l, Style::warn);
+              if (!ui.notice) tail.emplace_back("navd refuses Enter until then; F forces an accept (asks first).", Style::warn);
             }
-            if (ctx.in.conn.read_only) p.lines.emplace_back("read-only: " + ctx.in.conn.read_only_reason, Style::warn);
-            if (ui.notice) p.lines.emplace_back(ui.notice->text, ui.notice->style);
+            if (ctx.in.conn.read_only) tail.emplace_back("read-only: " + ctx.in.conn.read_only_reason, Style::warn);
+            if (ui.notice)
+              for (const std::string& l : wrap(ui.notice->text, inner_w(r))) tail.emplace_back(l, ui.notice->style);
+            if (static_cast<int>(p.lines.size() + tail.size()) < inner_h(r)) p.lines.emplace_back("");
+            p.lines.insert(p.lines.end(), tail.begin(), tail.end());
             return p;
           }};
 }
@@ -170,16 +176,24 @@ PanelSpec stored_panel() {
             }
             p.lines.push_back(v);
             p.lines.push_back(sg);
-            if (!c.store.loaded) p.lines.emplace_back("not loaded: " + (c.store.message.empty() ? std::string("no file") : c.store.message), Style::warn);
+            // navd's store message carries the file's path: wrapped, never cut.
+            if (!c.store.loaded)
+              for (const std::string& l : wrap("not loaded: " + (c.store.message.empty() ? std::string("no file") : c.store.message), inner_w(r)))
+                p.lines.emplace_back(l, Style::warn);
             else if (c.store.accepted_unix_s <= 0) p.lines.emplace_back("loaded; never accepted by navd", Style::dim);
             else {
               std::string age;
               if (std::isfinite(ctx.in.now_unix_s))
                 age = " (" + fixed((ctx.in.now_unix_s - static_cast<double>(c.store.accepted_unix_s)) / 86400.0, 1) + " days ago)";
               p.lines.emplace_back("accepted " + utc_date(c.store.accepted_unix_s) + age + ", " + std::to_string(c.store.history) +
-                                   " calibrations in its history");
+                                   (c.store.history == 1 ? " calibration" : " calibrations") + " in its history");
             }
-            if (!c.store.message.empty() && c.store.loaded) p.lines.emplace_back(c.store.message, Style::dim);
+            // The file's path is the first to give way when rows are short.
+            if (!c.store.message.empty() && c.store.loaded) {
+              const std::vector<std::string> rows = wrap(c.store.message, inner_w(r));
+              if (static_cast<int>(p.lines.size() + rows.size()) <= inner_h(r))
+                for (const std::string& l : rows) p.lines.emplace_back(l, Style::dim);
+            }
             return p;
           }};
 }
@@ -191,7 +205,7 @@ std::vector<Line> force_reasons(const Ctx& ctx, const UiState& ui) {
   const bool u = ctx.utf8;
   const protocol::CalibrationInfo& c = s.calibration;
   if (c.state != "converged")
-    out.emplace_back("NOT CONVERGED (" + c.state + "): " + reason_text(c.reason), Style::bad);
+    out.emplace_back("NOT CONVERGED (" + state_text(c.state) + "): " + reason_text(c.reason), Style::bad);
   else
     out.emplace_back("Converged, but not every ticked parameter is good:", Style::bad);
   // Per ticked parameter that navd would refuse without force: its verdict and why.

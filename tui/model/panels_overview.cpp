@@ -41,12 +41,15 @@ PanelSpec solution_panel() {
                                   .add("UTC " + (s.utc ? *s.utc : std::string("unknown"))));
             p.lines.emplace_back("Position " + lat_lon(s.position.lat_deg, s.position.lon_deg, u) + "  h " + fixed(s.position.h_m, 2) +
                                  " m  " + sig + " NED " + vec3(s.sigma_position_ned_m, 2) + " m");
-            p.lines.emplace_back("Speed " + fixed(s.speed_mps, 2) + " m/s  course " + fixed(s.course_deg, 1) + deg + "  v NED " +
-                                 vec3(s.velocity_ned_mps, 2) + " m/s  " + sig + " " + vec3(s.sigma_velocity_ned_mps, 2));
+            // Each with its sigma, short enough for 80 columns in ASCII too: one horizontal
+            // velocity sigma, and the attitude's three in the order of the values.
+            p.lines.emplace_back("Speed " + fixed(s.speed_mps, 2) + " m/s " + sig + " " +
+                                 fixed(std::hypot(s.sigma_velocity_ned_mps[0], s.sigma_velocity_ned_mps[1]), 2) + "  course " +
+                                 fixed(s.course_deg, 1) + deg + "  v NED " + vec3(s.velocity_ned_mps, 2) + " m/s");
             p.lines.emplace_back("Roll " + fixed(s.attitude.roll_deg, 2) + deg + "  pitch " + fixed(s.attitude.pitch_deg, 2) + deg +
-                                 "  heading " + fixed(s.attitude.heading_deg, 2) + deg + "  " + sig + " tilt " +
-                                 fixed(s.sigma_attitude_deg[0], 3) + "/" + fixed(s.sigma_attitude_deg[1], 3) + " heading " +
-                                 fixed(s.sigma_attitude_deg[2], 3) + deg);
+                                 "  heading " + fixed(s.attitude.heading_deg, 2) + deg + "  " + sig + " " +
+                                 fixed(s.sigma_attitude_deg[0], 3) + "/" + fixed(s.sigma_attitude_deg[1], 3) + "/" +
+                                 fixed(s.sigma_attitude_deg[2], 3));
             p.lines.emplace_back("Calibration " + s.calibration.state + " (" + s.calibration.mode + ")  uptime " + duration(s.uptime_s),
                                  Style::dim);
             return p;

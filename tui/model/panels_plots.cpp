@@ -98,6 +98,13 @@ PanelSpec convergence_panel(int columns) {
   return {10, -1, 1, [columns](const Ctx& ctx, Rect r) {
             Panel p = make_panel("convergence", "Convergence vs time: bold estimate, dotted " + plus_minus(ctx.utf8) + "1" +
                                                     sigma_sign(ctx.utf8) + ", dashed threshold", r);
+            // Nothing to plot: no calibration since navd started (its history is in memory only)
+            // and none kept from before. navd's parameters are then not an estimate.
+            const bool never = !ctx.s || !std::isfinite(ctx.s->calibration.started_t_s);
+            if (never && std::all_of(ctx.store->params.begin(), ctx.store->params.end(), [](const auto& v) { return v.empty(); })) {
+              p.lines.emplace_back(ctx.s ? "No calibration has run since navd started: s starts one." : "waiting for telemetry", Style::dim);
+              return p;
+            }
             const int ncol = std::clamp(columns, 1, 2);
             const int nrow = 4 / ncol;
             const int cell_w = inner_w(r) / ncol, cell_h = inner_h(r) / nrow;

@@ -60,10 +60,11 @@ Panel waiting(Panel p, const Ctx& ctx) {
 bool paused(const Ctx& ctx) { return ctx.s && ctx.s->calibration.paused; }
 
 PanelSpec pause_panel() {
-  return {3, 4, -1, [](const Ctx& ctx, Rect r) {
+  return {4, 5, -1, [](const Ctx& ctx, Rect r) {
             Panel p = make_panel("pause", "PAUSED", r);
             const std::string advice = pause_advice(ctx.s->calibration.reason);
-            p.lines.emplace_back(advice.empty() ? "estimation paused: " + reason_text(ctx.s->calibration.reason) : advice, Style::bad);
+            for (const std::string& l : wrap(advice.empty() ? "estimation paused: " + reason_text(ctx.s->calibration.reason) : advice, inner_w(r)))
+              p.lines.emplace_back(l, Style::bad);
             p.lines.emplace_back("gaps so far: " + std::to_string(ctx.s->calibration.manoeuvre.gaps) + " (marked in the plots)",
                                  Style::dim);
             return p;
@@ -71,7 +72,8 @@ PanelSpec pause_panel() {
 }
 
 PanelSpec prechecks_panel() {
-  return {9, 11, 1, [](const Ctx& ctx, Rect r) {
+  // Six checks, the state, a notice of up to two lines.
+  return {11, 11, 1, [](const Ctx& ctx, Rect r) {
             Panel p = make_panel("prechecks", "Pre-checks", r);
             if (!ctx.s) return waiting(std::move(p), ctx);
             const protocol::Status& s = *ctx.s;
@@ -90,12 +92,13 @@ PanelSpec prechecks_panel() {
             std::string gtext;
             if (!g) gtext = "no GNSS receiver configured";
             else if (g->stale) gtext = "no GNSS data (" + g->name + " " + g->state + ")";
+            // Short forms: the reason's long text does not fit after the check's name at 80 columns.
+            else if (why == "gnss_reacquiring") gtext = "just came back: settling before it is trusted";
             else if (gnss_reason) gtext = reason_text(why);
             else if (gp && !gp->ever_accepted) gtext = "no fix accepted by the filter yet";
             else
-              gtext = g->name + " " + fixed(g->rate_hz, 1) + " Hz, position " + sigma_sign(u) + " " +
-                      fixed(std::hypot(s.sigma_position_ned_m[0], s.sigma_position_ned_m[1]), 2) + " m" +
-                      (gp ? ", last fix " + gp->status : "");
+              gtext = g->name + " " + fixed(g->rate_hz, 1) + " Hz" + (gp ? ", fix " + gp->status : "") + ", " + sigma_sign(u) + " " +
+                      fixed(std::hypot(s.sigma_position_ned_m[0], s.sigma_position_ned_m[1]), 2) + " m";
             p.lines.push_back(check(gnss, "GNSS fix and quality", gtext));
 
             const protocol::SensorStatus* d = sensor(s, "dvl");
@@ -109,7 +112,7 @@ PanelSpec prechecks_panel() {
             else if (d->stale) dtext = "no DVL data (" + d->name + " " + d->state + ")";
             else if (why == "no_bottom_lock" || (d->altitude_m >= 0.0 && !d->bottom_lock))
               dtext = reason_text("no_bottom_lock") + (altitude.empty() ? std::string() : " (" + altitude + ")");
-            else if (da && da->status != "accepted") dtext = "last DVL velocity " + da->status + (altitude.empty() ? "" : ", " + altitude);
+            else if (da && da->status != "accepted") dtext = (altitude.empty() ? "" : altitude + ", ") + "velocity " + da->status;
             else dtext = "bottom lock, " + (altitude.empty() ? std::string() : altitude + ", ") + d->name + " " + fixed(d->rate_hz, 1) + " Hz";
             p.lines.push_back(check(lock, "DVL bottom lock", dtext));
 
@@ -123,7 +126,8 @@ PanelSpec prechecks_panel() {
 
             const protocol::StoreInfo& st = s.calibration.store;
             std::string stext;
-            if (!st.loaded) stext = "none stored" + (st.message.empty() ? std::string() : " (" + st.message + ")") + ": the zero calibration is used";
+            // navd's message (with the file's path) is in the Stored calibration panel.
+            if (!st.loaded) stext = "none stored: the zero calibration is used";
             else if (st.accepted_unix_s <= 0) stext = "loaded, never accepted here";
             else {
               stext = "accepted " + fixed((ctx.in.now_unix_s - static_cast<double>(st.accepted_unix_s)) / 86400.0, 1) + " days ago";
@@ -131,7 +135,6 @@ PanelSpec prechecks_panel() {
             }
             p.lines.push_back(check(st.loaded, "Stored calibration", stext));
 
-            p.lines.emplace_back("");
             const std::string& state = s.calibration.state;
             if (state == "idle") p.lines.emplace_back("No calibration running: press s to start one.", Style::title);
             else if (state == "waiting_for_preconditions")
@@ -139,19 +142,21 @@ PanelSpec prechecks_panel() {
             else if (state == "collecting") p.lines.emplace_back("Collecting: see step 2 (manoeuvre).", Style::ok);
             else if (state == "converged") p.lines.emplace_back("Converged: see step 3 and decide in step 4.", Style::ok);
             // The answer to the pilot's last command (s starts from here).
-            if (ctx.in.ui->notice) p.lines.emplace_back(ctx.in.ui->notice->text, ctx.in.ui->notice->style);
+            if (const auto& n = ctx.in.ui->notice)
+              for (const std::string& l : wrap(n->text, inner_w(r))) p.lines.emplace_back(l, n->style);
             return p;
           }};
 }
 
 PanelSpec instruction_panel(bool with_coverage) {
-  return {with_coverage ? 5 : 3, with_coverage ? 5 : 3, 0, [with_coverage](const Ctx& ctx, Rect r) {
+  return {with_coverage ? 5 : 3, with_coverage ? 6 : 3, 0, [with_coverage](const Ctx& ctx, Rect r) {
             Panel p = make_panel("now", "Now", r);
             if (!ctx.s) return waiting(std::move(p), ctx);
             const protocol::CalibrationInfo& c = ctx.s->calibration;
-            p.lines.push_back(Line("> ", Style::title)
-                                  .add(instruction_text(c.instruction.code, c.instruction.text), Style::title)
-                                  .add("  [" + (c.instruction.code.empty() ? std::string("none") : c.instruction.code) + "]", Style::dim));
+            // The code goes in the title, so navd's longest instruction keeps its line at 80
+            // columns (tests/tui/layout_test.cpp renders every one).
+            p.title += " [" + (c.instruction.code.empty() ? std::string("none") : c.instruction.code) + "]";
+            p.lines.push_back(Line("> ", Style::title).add(instruction_text(c.instruction.code, c.instruction.text), Style::title));
             if (!with_coverage) return p;
             const int w = std::max(10, inner_w(r) - 30);
             p.lines.push_back(Line("Information ").add(bar(shown_progress(c), w, ctx.utf8), c.state == "converged" ? Style::ok : Style::warn)
@@ -197,15 +202,18 @@ PanelSpec loops_panel(const Ctx& ctx) {
 }
 
 PanelSpec verdict_panel() {
-  return {5, 5, 0, [](const Ctx& ctx, Rect r) {
+  return {5, 6, 0, [](const Ctx& ctx, Rect r) {
             Panel p = make_panel("verdict", "Verdict", r);
             if (!ctx.s) return waiting(std::move(p), ctx);
             const protocol::CalibrationInfo& c = ctx.s->calibration;
-            if (c.state == "converged") {
-              p.lines.push_back(Line("CONVERGED", Style::ok).add(" after " + duration(c.convergence_time_s) + ": review the values and decide in step 4"));
-            } else {
-              p.lines.push_back(Line("NOT CONVERGED", Style::warn).add(" (" + c.state + "): " + reason_text(c.reason)));
-            }
+            const bool converged = c.state == "converged";
+            const std::string word = converged ? "CONVERGED" : "NOT CONVERGED";
+            const std::string rest = converged ? " after " + duration(c.convergence_time_s) + ": review the values and decide in step 4"
+                                               : " (" + state_text(c.state) + "): " + reason_text(c.reason);
+            // The longest reasons take a second line rather than being cut.
+            const std::vector<std::string> rows = wrap(word + rest, inner_w(r));
+            p.lines.push_back(Line(word, converged ? Style::ok : Style::warn).add(rows[0].substr(std::min(word.size(), rows[0].size()))));
+            for (std::size_t i = 1; i < rows.size(); ++i) p.lines.emplace_back(rows[i]);
             // Two parameters a line, so the verdicts fit 80 columns.
             Line l;
             int on_line = 0;

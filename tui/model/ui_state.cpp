@@ -1,5 +1,7 @@
 #include "tui/model/ui_state.hpp"
 
+#include <cmath>
+
 #include "protocol/parameters.hpp"
 
 namespace navd::tui {
@@ -22,6 +24,18 @@ std::array<bool, 4> default_accept(const protocol::CalibrationInfo& c) {
 void follow(UiState& ui, const protocol::Status* status) {
   if (!status) return;
   const protocol::CalibrationInfo& c = status->calibration;
+  // navd keeps a running calibration and its history in memory only (docs/protocol.md,
+  // "History"): after a restart the plots are empty and the pilot must know why.
+  bool restarted = false;
+  if (std::isfinite(status->uptime_s)) {
+    restarted = std::isfinite(ui.followed_uptime_s) && status->uptime_s < ui.followed_uptime_s;
+    if (restarted) {
+      const bool was_running = ui.followed_state == "waiting_for_preconditions" || ui.followed_state == "collecting" ||
+                               ui.followed_state == "converged";
+      ui.notice = Notice{was_running ? "navd restarted: the calibration in progress was lost with it" : "navd restarted", Style::warn};
+    }
+    ui.followed_uptime_s = status->uptime_s;
+  }
   if (c.generation != ui.followed_generation) {
     ui.followed_generation = c.generation;
     ui.accept_touched = false;
@@ -30,9 +44,14 @@ void follow(UiState& ui, const protocol::Status* status) {
   if (c.state != ui.followed_state) {
     // Converged -> idle is an accept or reject: stay on the decision, where its result, the
     // stored calibration and the history are.
-    const bool decided = ui.followed_state == "converged" && c.state == "idle";
+    const bool decided = !restarted && ui.followed_state == "converged" && c.state == "idle";
+    // A pilot deciding stays on the decision while the calibration goes on: near the threshold
+    // the verdict can flip between converged and collecting (hysteresis), and the decision
+    // shows that state itself; being moved away mid-decision loses the toggles' context.
+    const bool deciding = !restarted && ui.screen == Screen::wizard && ui.step == Step::decision &&
+                          (c.state == "converged" || c.state == "collecting");
     ui.followed_state = c.state;
-    ui.step = decided ? Step::decision : step_for_state(c.state);
+    if (!deciding) ui.step = decided ? Step::decision : step_for_state(c.state);
     // A confirmation was for what the pilot saw; the calibration moved on underneath it.
     if (ui.confirm == Confirm::accept || ui.confirm == Confirm::force_accept) {
       ui.confirm = Confirm::none;

@@ -42,6 +42,7 @@ struct UiState {
   Step step = Step::prechecks;
   std::string followed_state;      ///< the calibration state the step last followed
   std::uint64_t followed_generation = 0;
+  double followed_uptime_s = protocol::kUnknown;  ///< navd's uptime in the last telemetry (a restart goes back)
   std::array<bool, 4> accept{false, false, false, false};  ///< alpha, beta, gamma, k
   bool accept_touched = false;     ///< the pilot chose; otherwise the toggles follow the verdicts
   Confirm confirm = Confirm::none;
@@ -56,7 +57,8 @@ struct Action {
 };
 
 /// Follow the calibration: a change of state moves the wizard to the step that state needs; a
-/// new generation resets the accept toggles; untouched toggles follow the verdicts.
+/// new generation resets the accept toggles; untouched toggles follow the verdicts; navd's
+/// uptime going back (a restart) is said, with the calibration it lost.
 void follow(UiState& ui, const protocol::Status* status);
 /// One key press; writes only after a confirmation, never in read-only mode.
 Action handle_key(UiState& ui, int key, const protocol::Status* status, const Connection& conn);

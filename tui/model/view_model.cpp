@@ -86,50 +86,93 @@ const char* step_name(Step s) {
   return "";
 }
 
-// What the pilot looks at first, then where the data come from (cut at the right edge).
+// The tail of `path` in at most `width` columns, "..." in front when cut: the file name is what
+// tells two sockets or recordings apart.
+std::string left_elided(const std::string& path, int width, bool utf8) {
+  if (display_width(path) <= width) return path;
+  const std::string dots = utf8 ? "…" : "...";
+  const int keep = width - display_width(dots);
+  if (keep <= 0) return truncate(dots, std::max(0, width));
+  std::size_t start = path.size();
+  for (int cols = 0; start > 0 && cols < keep;) {
+    --start;
+    if ((static_cast<unsigned char>(path[start]) & 0xC0) != 0x80) ++cols;
+  }
+  return dots + path.substr(start);
+}
+
+// What the pilot looks at first, then where the data come from, in one row: the screen and the
+// connection's state always show; a long socket or file path gives way from its left, then the
+// detail from its right, each marked with an ellipsis, so nothing is cut unseen.
 Line header(const Ctx& ctx) {
   const ViewInputs& in = ctx.in;
+  const bool replay = in.conn.state == Connection::State::replay || in.conn.state == Connection::State::replay_ended;
   Line h;
   h.add("navtui ", Style::title);
   if (in.ui->screen == Screen::overview) h.add("Overview", Style::selected);
   else h.add("Calibration " + std::to_string(static_cast<int>(in.ui->step)) + "/4 " + step_name(in.ui->step), Style::selected);
-  if (in.conn.read_only) h.add("  READ-ONLY", Style::warn);
+  // A replay is read-only by nature; the word "replay" says so.
+  if (in.conn.read_only && !replay) h.add("  READ-ONLY", Style::warn);
   h.add("  |  ");
+  std::string state;
+  Style style = Style::warn;
   switch (in.conn.state) {
-    case Connection::State::connecting: h.add("connecting to " + in.conn.source, Style::warn); break;
-    case Connection::State::connected: h.add("connected " + in.conn.source, Style::ok); break;
-    case Connection::State::reconnecting: h.add("reconnecting to " + in.conn.source, Style::bad); break;
-    case Connection::State::replay: h.add("replay " + in.conn.source, Style::warn); break;
-    case Connection::State::replay_ended: h.add("replay ended " + in.conn.source, Style::warn); break;
+    case Connection::State::connecting: state = "connecting to "; break;
+    case Connection::State::connected: state = "connected "; style = Style::ok; break;
+    case Connection::State::reconnecting: state = "reconnecting to "; style = Style::bad; break;
+    case Connection::State::replay: state = "replay "; break;
+    case Connection::State::replay_ended: state = "replay ended "; break;
   }
-  if (!in.conn.detail.empty()) h.add(" (" + in.conn.detail + ")", Style::dim);
+  std::string detail = in.conn.detail.empty() ? std::string() : " (" + in.conn.detail + ")";
+  const std::string dots = ctx.utf8 ? "…" : "...";
+  const int fixed_cols = display_width(h.text()) + display_width(state);
+  const int path_room = in.width - fixed_cols - display_width(detail);
+  constexpr int kMinPath = 8;  // "…/x.sock": less than this says nothing
+  std::string path = left_elided(in.conn.source, path_room, ctx.utf8);
+  if (path_room < kMinPath) {  // no room for a useful path: the state and the detail alone
+    path.clear();
+    if (state.ends_with(" to ")) state.resize(state.size() - 4);
+    else if (state.ends_with(" ")) state.pop_back();
+  }
+  const int detail_room = in.width - display_width(h.text()) - display_width(state) - display_width(path);
+  if (display_width(detail) > detail_room)
+    detail = detail_room > display_width(dots) ? truncate(detail, detail_room - display_width(dots)) + dots : std::string();
+  h.add(state + path, style);
+  if (!detail.empty()) h.add(detail, Style::dim);
   return h;
 }
 
+// The bottom row: the keys of what is on screen first; when they do not all fit, the ones help
+// (?) also lists give way, the least needed first, so no key is cut in half.
 Line keys(const Ctx& ctx) {
   const UiState& ui = *ctx.in.ui;
   const bool replay = ctx.in.conn.state == Connection::State::replay || ctx.in.conn.state == Connection::State::replay_ended;
-  Line k;
-  auto key = [&](const std::string& key, const std::string& what) { k.add(key, Style::key).add(" " + what + "  "); };
+  struct Key {
+    std::string key, what;
+    int drop = 0;  ///< 0: always shown; else the order in which it gives way (1 first)
+  };
+  std::vector<Key> list;
   if (ui.confirm != Confirm::none) {
-    key("y", "yes, send it");
-    key("n", "cancel");
-    return k;
+    list = {{"y", "yes, send it"}, {"n", "cancel"}};
+  } else {
+    const bool decision = ui.screen == Screen::wizard && ui.step == Step::decision;
+    if (decision) list = {{"a b g k", "toggle"}, {"Enter", "accept"}, {"F", "force"}, {"x", "reject"}};
+    list.push_back({"q", "quit"});
+    list.push_back({"?", "help"});
+    list.push_back({ui.screen == Screen::overview ? "w" : "o", ui.screen == Screen::overview ? "wizard" : "overview", 1});
+    list.push_back({ctx.utf8 ? "1-4 ←→" : "1-4 </>", "step", 2});
+    list.push_back({"s", decision ? "restart" : "restart cal", 3});
+    if (replay) list.push_back({"space n", "pause/step", 4});
   }
-  // The decision's own keys first, so they fit 80 columns.
-  const bool decision = ui.screen == Screen::wizard && ui.step == Step::decision;
-  if (decision) {
-    key("a b g k", "toggle");
-    key("Enter", "accept");
-    key("F", "force");
-    key("x", "reject");
-  }
-  key("q", "quit");
-  key("?", "help");
-  key(ui.screen == Screen::overview ? "w" : "o", ui.screen == Screen::overview ? "wizard" : "overview");
-  key(ctx.utf8 ? "1-4 ←→" : "1-4 </>", "step");
-  key("s", decision ? "restart" : "restart cal");
-  if (replay) key("space n", "pause/step");
+  auto width = [](const std::vector<Key>& l) {
+    int w = 0;
+    for (const Key& k : l) w += display_width(k.key) + 1 + display_width(k.what) + 2;
+    return w - 2;
+  };
+  for (int rank = 1; width(list) > ctx.in.width && rank <= 4; ++rank)
+    std::erase_if(list, [rank](const Key& k) { return k.drop == rank; });
+  Line k;
+  for (std::size_t i = 0; i < list.size(); ++i) k.add(list[i].key, Style::key).add(" " + list[i].what + (i + 1 < list.size() ? "  " : ""));
   return k;
 }
 
@@ -144,7 +187,7 @@ Overlay help(const Ctx& ctx) {
   o.lines.emplace_back(pad_right(arrows, 9) + "previous / next wizard step");
   for (const char* l : {"a b g k  (decision) accept toggle for alpha, beta, gamma, k",
                         "Enter    (decision) accept the ticked parameters: asks to confirm",
-                        "F        (decision) force the accept although not converged: asks to confirm, saying why not",
+                        "F        (decision) force an unconverged accept: asks to confirm, says why not",
                         "x        (decision) reject: restore the stored calibration: asks to confirm",
                         "s        restart the calibration from the prior: asks to confirm",
                         "space n  (replay) pause / one record forward",
@@ -233,6 +276,23 @@ std::vector<Panel> overview(const Ctx& ctx, Rect area) {
   return out;
 }
 
+
+// One-style lines wider than `width` broken at spaces, the continuation indented like the line.
+std::vector<Line> wrapped(const std::vector<Line>& lines, int width) {
+  std::vector<Line> out;
+  for (const Line& l : lines) {
+    const std::string text = l.text();
+    if (l.spans.size() != 1 || display_width(text) <= width) {
+      out.push_back(l);
+      continue;
+    }
+    const std::string indent(text.find_first_not_of(' ') == std::string::npos ? 0 : text.find_first_not_of(' '), ' ');
+    const std::vector<std::string> rows = wrap(text.substr(indent.size()), width - static_cast<int>(indent.size()) - 2);
+    for (std::size_t i = 0; i < rows.size(); ++i) out.emplace_back((i == 0 ? indent : indent + "  ") + rows[i], l.spans[0].style);
+  }
+  return out;
+}
+
 }  // namespace
 
 Frame build_frame(const ViewInputs& in) {
@@ -258,6 +318,7 @@ Frame build_frame(const ViewInputs& in) {
   f.panels = fixed_in.ui->screen == Screen::overview ? overview(ctx, area) : wizard(ctx, area);
   if (fixed_in.ui->confirm != Confirm::none) f.overlay = confirmation(ctx);
   else if (fixed_in.ui->help) f.overlay = help(ctx);
+  if (f.overlay) f.overlay->lines = wrapped(f.overlay->lines, in.width - 4);
   return f;
 }
 

@@ -95,6 +95,11 @@ std::string phase_text(const std::string& phase) {
   return phase;
 }
 
+std::string state_text(const std::string& state) {
+  if (state == "waiting_for_preconditions") return "waiting for the pre-checks";
+  return state;
+}
+
 std::string mode_text(const std::string& mode) {
   if (mode == "dead_reckoning") return "dead reckoning";
   if (mode == "free_inertial") return "free inertial";

@@ -18,6 +18,8 @@ std::string instruction_text(const std::string& code, const std::string& text);
 /// Why the estimation is paused and what the pilot should do; "" when the reason is not a pause.
 std::string pause_advice(const std::string& reason);
 std::string phase_text(const std::string& phase);
+/// The calibration state in words ("waiting for the pre-checks" for waiting_for_preconditions).
+std::string state_text(const std::string& state);
 std::string mode_text(const std::string& mode);
 
 }  // namespace navd::tui

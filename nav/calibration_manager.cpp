@@ -122,6 +122,7 @@ CalibrationManager::CalibrationManager(const CalibrationConfig& cfg, EskfCore& e
   apply_to_filter(stored_, false);
   status_.stored = stored_;
   status_.estimate = stored_;
+  show_in_use(stored_);
 }
 
 void CalibrationManager::apply_to_filter(const DvlCalibration& cal, bool estimated) {
@@ -135,6 +136,20 @@ void CalibrationManager::restart_status(const DvlCalibration& estimate) {
   status_.generation = gen;
   status_.stored = stored_;
   status_.estimate = estimate;
+  show_in_use(estimate);
+}
+
+// Outside a session each parameter reads as the calibration in use: its value and sigma, nothing
+// gained yet, against the thresholds a session would apply (not zeros a client would draw).
+void CalibrationManager::show_in_use(const DvlCalibration& cal) {
+  const auto v = values(cal), s = sigmas(cal);
+  for (int i = 0; i < 4; ++i) {
+    status_.params[i].estimate = v[i];
+    status_.params[i].sigma = s[i];
+    status_.params[i].prior_sigma = s[i];
+  }
+  const auto th = thresholds();
+  for (int i = 0; i < 4; ++i) status_.params[i].threshold = th[i];
 }
 
 bool CalibrationManager::within_bounds(int i, double value) const {
@@ -145,7 +160,11 @@ bool CalibrationManager::within_bounds(int i, double value) const {
 void CalibrationManager::set_stored(const DvlCalibration& cal) {
   stored_ = cal;
   status_.stored = cal;
-  if (status_.mode == CalibrationMode::Navigate) apply_to_filter(stored_, false);
+  if (status_.mode == CalibrationMode::Navigate) {
+    apply_to_filter(stored_, false);
+    status_.estimate = stored_;
+    show_in_use(stored_);
+  }
   ++status_.generation;
 }
 

@@ -181,6 +181,7 @@ class CalibrationManager {
   void apply_to_filter(const DvlCalibration& cal, bool estimated);
   /// A fresh status (navigate mode, generation bumped) holding the stored calibration.
   void restart_status(const DvlCalibration& estimate);
+  void show_in_use(const DvlCalibration& cal);
   PilotInstruction next_instruction() const;
   void set_instruction();
 

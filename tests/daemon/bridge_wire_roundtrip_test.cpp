@@ -258,7 +258,13 @@ TEST_F(WireRoundTrip, DvlJsonBridgesToTheDvlCsv) {
       if (valid) {
         EXPECT_NEAR(d.cov_d(0, 0), v->fom_mps * v->fom_mps, 1e-15);
       }
-      EXPECT_EQ(d.altitude_m, -1.0);  // not simulated
+      // The simulator's flat seabed 40 m below the surface, the head 1 m below the IMU of a vehicle
+      // in waves: the bridge passes the altitude through; without bottom lock there is none.
+      if (valid) {
+        EXPECT_NEAR(d.altitude_m, 39.0, 1.0) << k;
+      } else {
+        EXPECT_EQ(d.altitude_m, -1.0) << k;
+      }
       // Time: tov = UTC of the simulated time; tot = tov, so the rx-based fallback is
       // rx - (0 + transport) = the same instant, and the agreement check passes.
       const navd::ValidityTime& w = r.value->when;

@@ -1,5 +1,6 @@
 #include "daemon/output/nmea_composer.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cctype>
 #include <cmath>
@@ -232,6 +233,23 @@ std::optional<SentenceType> sentence_type_from(std::string_view name) {
   return std::nullopt;
 }
 
+namespace {
+
+bool proprietary(SentenceType t) { return t == SentenceType::pashr || t == SentenceType::prdid; }
+
+/// The proprietary attitude sentences go first in each step, the standard ones keep their
+/// order after them. gpsd (3.22, drivers/driver_nmea0183.c, nmea_parse) takes the last
+/// time-stamped sentence before the UTC changes as its cycle ender and sends a client a report
+/// only for a sentence that set data; its $PASHR handler sets none (its own comment: setting
+/// time or attitude "confuses cycle order"), so steps ending with PASHR never give a TPV. (A
+/// PASHR configured faster than every time-stamped standard sentence still ends some steps.)
+std::vector<ScheduledSentence> proprietary_first(std::vector<ScheduledSentence> s) {
+  std::stable_partition(s.begin(), s.end(), [](const ScheduledSentence& e) { return proprietary(e.type); });
+  return s;
+}
+
+}  // namespace
+
 std::vector<ScheduledSentence> make_schedule(const NmeaOutputOptions& opt) {
   std::vector<ScheduledSentence> out;
   if (opt.sentences.empty()) {
@@ -239,7 +257,7 @@ std::vector<ScheduledSentence> make_schedule(const NmeaOutputOptions& opt) {
            entry(SentenceType::vtg, kDefaultPeriodNs1Hz), entry(SentenceType::hdt, kDefaultPeriodNs10Hz),
            entry(SentenceType::zda, kDefaultPeriodNs1Hz), entry(SentenceType::gst, kDefaultPeriodNs1Hz),
            entry(SentenceType::pashr, kDefaultPeriodNs10Hz)};
-    return out;
+    return proprietary_first(std::move(out));
   }
   for (std::size_t i = 0; i < opt.sentences.size(); ++i) {
     const NmeaSentenceOptions& s = opt.sentences[i];
@@ -248,12 +266,12 @@ std::vector<ScheduledSentence> make_schedule(const NmeaOutputOptions& opt) {
     if (!type) throw std::invalid_argument(where + "unknown type (known: GGA RMC VTG HDT ZDA GST PASHR PRDID)");
     if (!std::isfinite(s.rate_hz) || s.rate_hz <= 0.0 || s.rate_hz > kMaxSentenceRateHz)
       throw std::invalid_argument(where + "rate_hz must be in (0, 100]");
-    const bool proprietary = *type == SentenceType::pashr || *type == SentenceType::prdid;
-    if (!proprietary && !valid_talker(s.talker))
+    const bool is_proprietary = proprietary(*type);
+    if (!is_proprietary && !valid_talker(s.talker))
       throw std::invalid_argument(where + "talker must be two characters A-Z or 0-9, got '" + s.talker + "'");
-    out.push_back(entry(*type, std::llround(1e9 / s.rate_hz), proprietary ? "IN" : s.talker));
+    out.push_back(entry(*type, std::llround(1e9 / s.rate_hz), is_proprietary ? "IN" : s.talker));
   }
-  return out;
+  return proprietary_first(std::move(out));
 }
 
 NmeaComposer::NmeaComposer(const NmeaOutputOptions& opt)

@@ -8,7 +8,16 @@ gtest_discover_tests(daemon_replay_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS d
 
 # The e2e tests: emulator + navd + navctl (and gpsd's clients) as separate processes.
 set(NAVD_E2E_TESTS alignment nmea signals gnss_outage garbage faults load)
-set(NAVD_E2E_TIMEOUT_load 900)  # NAVD_E2E_LOAD_SPEED=1: ~400 s
+set(NAVD_E2E_TIMEOUT_load 600)  # speed 1: ~60 s to align, 60 s of load
+# COST: wall seconds of one test of the executable measured on the 2-core machine, so that
+# `ctest -j2` starts the longest first even without a CTestCostData.txt of earlier runs.
+set(NAVD_E2E_COST_alignment 40)
+set(NAVD_E2E_COST_nmea 10)
+set(NAVD_E2E_COST_signals 5)
+set(NAVD_E2E_COST_gnss_outage 33)
+set(NAVD_E2E_COST_garbage 8)
+set(NAVD_E2E_COST_faults 30)
+set(NAVD_E2E_COST_load 120)
 foreach(t IN LISTS NAVD_E2E_TESTS)
   add_executable(daemon_e2e_${t}_test "${CMAKE_CURRENT_LIST_DIR}/e2e_${t}_test.cpp")
   target_link_libraries(daemon_e2e_${t}_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main navd_warnings)
@@ -18,7 +27,8 @@ foreach(t IN LISTS NAVD_E2E_TESTS)
   if(NOT DEFINED NAVD_E2E_TIMEOUT_${t})
     set(NAVD_E2E_TIMEOUT_${t} 240)
   endif()
-  gtest_discover_tests(daemon_e2e_${t}_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT ${NAVD_E2E_TIMEOUT_${t}})
+  gtest_discover_tests(daemon_e2e_${t}_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT ${NAVD_E2E_TIMEOUT_${t}}
+                       COST ${NAVD_E2E_COST_${t}})
 endforeach()
 
 # The emulator's serial port, in process (no emulator run needed).

@@ -17,8 +17,14 @@ namespace {
 using namespace navd_e2e;
 namespace record = navd::record;
 
-constexpr double kSpeed = 20.0;  // as the calibration e2e: no IMU overflow or gap measured at 20x
-constexpr double kMooredS = 300.0;
+// 20x: this test asserts what is stored and that navd comes back, not accuracy (which slips at
+// 20x on a loaded machine, e2e_calibration_test.cpp); no IMU overflow or gap measured at 20x.
+constexpr double kSpeed = 20.0;
+// On TRAJ03 from the start (no mooring): navd aligns in motion from GNSS, at the start and after
+// every restart, and navigates at a 1 deg heading sigma (kQuickAlignmentHeadingSigmaDeg, ~60
+// simulated s instead of ~280 s): what is tested is that it re-aligns and navigates on the
+// stored calibration, not how well it aligns (e2e_alignment_test.cpp).
+constexpr double kMooredS = 0.0;
 // At rest after TRAJ03 for long enough that the emulator outlives every restart of the test.
 const std::vector<std::string> kHoldAfter = {"--hold-after-s", "1200"};
 // Alignment after a restart: in motion from GNSS on the trajectory, or moored (300 s of
@@ -35,7 +41,7 @@ const CalValues kOld{{0.5, -2.0, 1.2}, 0.05};
 
 class E2eCrash : public ::testing::Test {
  protected:
-  E2eCrash() : sys_({kSpeed, kMooredS, with_hold()}) {}
+  E2eCrash() : sys_({kSpeed, kMooredS, with_hold(), kQuickAlignmentHeadingSigmaDeg}) {}
 
   static std::vector<std::string> with_hold() {
     auto a = sea_trial_emulator_args();

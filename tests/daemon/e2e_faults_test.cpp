@@ -26,7 +26,7 @@ constexpr double kMarginM = 2.0;
 std::uint64_t u64(const json& j, const std::string& key) { return j.value(key, std::uint64_t{0}); }
 
 TEST(E2eFaults, ImuPtyClosedTwoSecondsGapReportedResumesWithinSigma) {
-  System sys({kSpeed, 0.0, {}});
+  System sys({kSpeed, 0.0, {}, kQuickAlignmentHeadingSigmaDeg});  // not about alignment
   ASSERT_TRUE(sys.start()) << sys.logs();
   const auto nav = sys.wait_mode({"navigating"}, 90s);
   ASSERT_TRUE(nav && nav->value("mode", "") == "navigating") << sys.logs();
@@ -51,8 +51,7 @@ TEST(E2eFaults, ImuPtyClosedTwoSecondsGapReportedResumesWithinSigma) {
   const std::uint64_t lost = u64((*gap)["time_sync"], "imu_lost_samples") - u64((*before)["time_sync"], "imu_lost_samples");
   EXPECT_GT(u64((*gap)["time_sync"], "imu_gaps"), u64((*before)["time_sync"], "imu_gaps")) << gap->dump() << sys.logs();
   EXPECT_GT(u64(imu_gap, "reopens"), u64(imu_before, "reopens")) << imu_gap.dump();
-  // 2 s at 100 Hz = 200 samples at least; navd's reopen back-off (0.1 s doubling, wall clock, so
-  // x10 simulated here) makes the gap it sees longer.
+  // 2 s at 100 Hz = 200 samples at least; navd's reopen back-off makes the gap it sees longer.
   EXPECT_GE(lost, 190u) << gap->dump();
   std::printf("[imu gap] lost samples %llu (%.2f s), reopens %llu -> %llu\n",
               static_cast<unsigned long long>(lost), static_cast<double>(lost) / 100.0,
@@ -83,16 +82,19 @@ TEST(E2eFaults, ImuPtyClosedTwoSecondsGapReportedResumesWithinSigma) {
   EXPECT_TRUE(sys.navd().running());
 }
 
-// Simulated times of the DVL test (in-motion alignment is done by ~200 s, e2e_gnss_outage_test).
-constexpr double kGnssOutStartS = 350.0;
-constexpr double kGnssOutS = 150.0;
-constexpr double kLockLossAtS = 370.0;  // GNSS out, dead-reckoning on the DVL
+// Simulated times of the DVL test: the quick in-motion alignment is done by ~55 s
+// (kQuickAlignmentHeadingSigmaDeg), the outage starts after ~55 s of navigation on GNSS; it
+// outlasts the lock loss and the relock check by 15 s (5 simulated s between status polls).
+constexpr double kGnssOutStartS = 110.0;
+constexpr double kGnssOutS = 110.0;
+constexpr double kLockLossAtS = 130.0;  // GNSS out, dead-reckoning on the DVL
 constexpr double kLockLossS = 60.0;
 
 std::uint64_t dvl_accepted(const json& st) { return u64(entry(st, "aiding", "kind", "dvl"), "accepted"); }
 
 TEST(E2eFaults, DvlBottomLockLostAndServerRestartedRecovers) {
-  System sys({kSpeed, 0.0, {"--gnss-outage", std::to_string(kGnssOutStartS) + "," + std::to_string(kGnssOutS)}});
+  System sys({kSpeed, 0.0, {"--gnss-outage", std::to_string(kGnssOutStartS) + "," + std::to_string(kGnssOutS)},
+              kQuickAlignmentHeadingSigmaDeg});
   ASSERT_TRUE(sys.start()) << sys.logs();
   const auto nav = sys.wait_mode({"navigating"}, std::chrono::milliseconds(static_cast<int>(kGnssOutStartS / kSpeed * 1000)));
   ASSERT_TRUE(nav && nav->value("mode", "") == "navigating") << sys.logs();

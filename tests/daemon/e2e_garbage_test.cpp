@@ -31,7 +31,7 @@ long long rejects_of(const json& st, const std::string& sensor) {
 }
 
 TEST(E2eGarbage, CountedAsRejectsNavigationUnaffected) {
-  System sys({kSpeed, 0.0, {}});
+  System sys({kSpeed, 0.0, {}, kQuickAlignmentHeadingSigmaDeg});  // not about alignment
   ASSERT_TRUE(sys.start()) << sys.logs();
   const auto before = sys.wait_mode({"navigating"}, 90s);
   ASSERT_TRUE(before && before->value("mode", "") == "navigating") << sys.logs();

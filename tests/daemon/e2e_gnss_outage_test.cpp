@@ -11,7 +11,9 @@ namespace {
 using namespace navd_e2e;
 
 constexpr double kSpeed = 10.0;          // see e2e_alignment_test.cpp
-constexpr double kOutageStartS = 400.0;  // simulated; in-motion alignment is done well before
+// Simulated; the quick in-motion alignment (kQuickAlignmentHeadingSigmaDeg) is done by ~55 s,
+// then ~55 s of navigation on GNSS before the outage.
+constexpr double kOutageStartS = 110.0;
 constexpr double kOutageS = 120.0;
 
 /// Field `i` (0 = the address) of the last complete sentence of `type` in an NMEA capture.
@@ -45,7 +47,8 @@ double horizontal_sigma(const json& st) {
 }
 
 TEST(E2eGnssOutage, DeadReckonsWithQuality6AndRecovers) {
-  System sys({kSpeed, 0.0, {"--gnss-outage", std::to_string(kOutageStartS) + "," + std::to_string(kOutageS)}});
+  System sys({kSpeed, 0.0, {"--gnss-outage", std::to_string(kOutageStartS) + "," + std::to_string(kOutageS)},
+              kQuickAlignmentHeadingSigmaDeg});
   ASSERT_TRUE(sys.start()) << sys.logs();
   const auto nav = sys.wait_mode({"navigating"}, std::chrono::milliseconds(static_cast<int>(kOutageStartS / kSpeed * 1000)));
   ASSERT_TRUE(nav && nav->value("mode", "") == "navigating") << sys.logs();

@@ -1,10 +1,13 @@
 // Load on navd's servers (issue 8, section 3): 50 clients on the NMEA TCP server and 20 on the
-// control socket for 60 s of wall time, some of them never reading, written here as plain
-// sockets in one poll loop (70 processes would load the machine more than navd does).
-// Speed: 10 by default, i.e. ten times the IMU, NMEA and aiding traffic per wall second of the
-// issue's speed 1 (a harsher load on navd), because navd needs ~300 simulated seconds to align
-// (in motion or moored) and at speed 1 that alone is more than the e2e label's budget.
-// NAVD_E2E_LOAD_SPEED=1 runs the issue's real-time case (about 6.5 minutes).
+// control socket for 60 s of wall time at speed 1 (real time), some of them never reading,
+// written here as plain sockets in one poll loop (70 processes would load the machine more than
+// navd does). The load starts once navd navigates, so the NMEA clients get the full sentence set
+// at its rates: while navd aligns its navigation thread already runs the whole filter (the fine
+// alignment is the Kalman filter with every aiding) but the outputs send only ZDA. To navigate
+// within the label's budget at speed 1 the alignment is the in-motion one and ends at a 1 deg
+// heading sigma (kQuickAlignmentHeadingSigmaDeg, ~60 s); the test measures the servers, not the
+// alignment, and its position check is against the sigma navd reports.
+// NAVD_E2E_LOAD_SPEED=N (up to 20) runs the same load with N times the traffic per wall second.
 //   NMEA: 40 clients read, 10 never read (navd drops one at its backlog bound, 64 KiB).
 //   Control: 5 subscribe to telemetry and read it, 5 subscribe and never read (dropped at the
 //   1 MiB subscriber backlog), 5 ask for the status every 2 s and read the replies, 5 connect
@@ -30,7 +33,7 @@ using Clock = std::chrono::steady_clock;
 double load_speed() {
   const char* s = std::getenv("NAVD_E2E_LOAD_SPEED");
   const double v = s ? std::atof(s) : 0.0;
-  return v > 0.0 && v <= 20.0 ? v : 10.0;
+  return v > 0.0 && v <= 20.0 ? v : 1.0;
 }
 constexpr int kLoadS = 60;
 constexpr int kWindowS = 10;
@@ -112,12 +115,12 @@ Client make_client(Client::Role role, int fd) {
 std::uint64_t u64(const json& j, const std::string& key) { return j.value(key, std::uint64_t{0}); }
 
 TEST(E2eLoad, SeventyClientsLeaveNavigationAndReadersUnaffected) {
-  // In-motion alignment (--moored-s 0): ~300 simulated s; 900 are ample.
+  // Quick in-motion alignment (--moored-s 0): ~60 simulated s; 240 are ample.
   const double speed = load_speed();
   const auto launched = Clock::now();
-  System sys({speed, 0.0, {}});
+  System sys({speed, 0.0, {}, kQuickAlignmentHeadingSigmaDeg});
   ASSERT_TRUE(sys.start()) << sys.logs();
-  const auto nav = sys.wait_mode({"navigating"}, std::chrono::milliseconds(static_cast<int>(900.0 / speed * 1000)));
+  const auto nav = sys.wait_mode({"navigating"}, std::chrono::milliseconds(static_cast<int>(240.0 / speed * 1000)));
   ASSERT_TRUE(nav && nav->value("mode", "") == "navigating") << (nav ? nav->dump() : "no status") << sys.logs();
   const auto aligned_wall = Clock::now();
   const int port = sys.nmea_port();

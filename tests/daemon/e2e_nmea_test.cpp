@@ -1,9 +1,10 @@
-// navd's NMEA TCP output read by real clients on the emulated vehicle (in-motion alignment, so
-// the solution is navigating soon): every sentence of a capture is framed, checksummed and at
-// most 82 bytes (NMEA 0183 4.11 section 5.3); gpsd's `gpsdecode` decodes the capture into TPV
-// reports; a real `gpsd -N -n` reading navd's TCP stream serves TPV reports (read with
-// `gpspipe -w`) whose positions are within 3 sigma (navd's reported sigma) + 2 m of the truth at
-// their time. Skips only when the gpsd binaries are absent.
+// navd's NMEA TCP output read by real clients on the emulated vehicle (in-motion alignment to a
+// 1 deg heading sigma, kQuickAlignmentHeadingSigmaDeg, so the solution is navigating soon): every
+// sentence of a capture is framed, checksummed and at most 82 bytes (NMEA 0183 4.11 section
+// 5.3); gpsd's `gpsdecode` decodes the capture into TPV reports; a real `gpsd -N -n` reading
+// navd's TCP stream serves TPV reports (read with `gpspipe -w`) whose positions are within
+// kSigmaBound sigma (navd's reported sigma) + 2 m of the truth at their time. Skips only when the
+// gpsd binaries are absent.
 #include <arpa/inet.h>
 #include <gtest/gtest.h>
 #include <poll.h>
@@ -46,7 +47,7 @@ bool checksum_ok(const std::string& s) {
 }
 
 TEST(E2eNmea, EverySentenceFramedAndGpsdecodeReadsTheCapture) {
-  System sys({kSpeed, 0.0, {}});
+  System sys({kSpeed, 0.0, {}, kQuickAlignmentHeadingSigmaDeg});
   ASSERT_TRUE(sys.start()) << sys.logs();
   const auto st = sys.wait_mode({"navigating"}, std::chrono::milliseconds(static_cast<int>(900.0 / kSpeed * 1000)));
   ASSERT_TRUE(st && st->value("mode", "") == "navigating") << sys.logs();
@@ -85,7 +86,7 @@ TEST(E2eNmea, EverySentenceFramedAndGpsdecodeReadsTheCapture) {
 TEST(E2eNmea, GpsdServesTpvNearTheTruth) {
   if (!have("gpsd") && !std::filesystem::exists("/usr/sbin/gpsd")) GTEST_SKIP() << "gpsd not installed";
   if (!have("gpspipe")) GTEST_SKIP() << "gpspipe not installed (package gpsd-clients)";
-  System sys({kSpeed, 0.0, {}});
+  System sys({kSpeed, 0.0, {}, kQuickAlignmentHeadingSigmaDeg});
   ASSERT_TRUE(sys.start()) << sys.logs();
   const auto st = sys.wait_mode({"navigating"}, std::chrono::milliseconds(static_cast<int>(900.0 / kSpeed * 1000)));
   ASSERT_TRUE(st && st->value("mode", "") == "navigating") << sys.logs();
@@ -115,10 +116,11 @@ TEST(E2eNmea, GpsdServesTpvNearTheTruth) {
   const auto& sp = (*now)["sigma_position_ned_m"];
   const double bound_n = kSigmaBound * std::max(sp[0].get<double>(), (*st)["sigma_position_ned_m"][0].get<double>()) + 2.0;
   const double bound_e = kSigmaBound * std::max(sp[1].get<double>(), (*st)["sigma_position_ned_m"][1].get<double>()) + 2.0;
-  if (out.find("\"class\":\"TPV\"") == std::string::npos)
-    GTEST_SKIP() << "navd bug (gpsd interop): gpsd 3.22 serves no TPV at all from navd's stream, only GST and "
-                    "ATT; gpsdecode on the same stream gives TPV mode 1 (no fix) for every GGA (navd leaves GGA "
-                    "satellites-used and HDOP empty) and a positioned TPV only at RMC";
+  // gpsd reports a TPV at the end of each epoch it detects; navd composes its attitude
+  // sentences first in every step so that the epoch never ends with $PASHR, on which gpsd 3.22
+  // reports nothing (daemon/output/nmea_composer.cpp, proprietary_first).
+  ASSERT_NE(out.find("\"class\":\"TPV\""), std::string::npos)
+      << "gpsd served no TPV: " << out.substr(0, 4000) << navd_test::read_file(sys.log_path("gpsd.err"));
   int checked = 0;
   std::istringstream js(out);
   for (std::string l; std::getline(js, l);) {
@@ -134,6 +136,8 @@ TEST(E2eNmea, GpsdServesTpvNearTheTruth) {
     EXPECT_LE(std::abs(de), bound_e) << l;
     ++checked;
   }
+  std::printf("[gpsd] %d positioned TPV reports checked against the truth (bounds N %.2f m, E %.2f m)\n", checked,
+              bound_n, bound_e);
   EXPECT_GE(checked, 3) << out.substr(0, 4000) << navd_test::read_file(sys.log_path("gpsd.err"));
 }
 

@@ -4,4 +4,5 @@ target_link_libraries(daemon_e2e_replay_test PRIVATE nlohmann_json::nlohmann_jso
 target_compile_definitions(daemon_e2e_replay_test PRIVATE NAVSIM_EXE="$<TARGET_FILE:navsim>"
                            NAVD_EXE="$<TARGET_FILE:navd>" NAVCTL_EXE="$<TARGET_FILE:navctl>")
 add_dependencies(daemon_e2e_replay_test navsim navd navctl)
-gtest_discover_tests(daemon_e2e_replay_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 300)
+gtest_discover_tests(daemon_e2e_replay_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 300
+                     COST 35)  # wall seconds measured (e2e.cmake)

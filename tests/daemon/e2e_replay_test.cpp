@@ -7,9 +7,7 @@
 // replay alike.
 #include <gtest/gtest.h>
 
-#include <atomic>
-#include <fstream>
-#include <thread>
+#include <algorithm>
 
 #include "e2e_system.hpp"
 
@@ -17,47 +15,11 @@ namespace {
 
 using namespace navd_e2e;
 
-constexpr double kSpeed = 10.0;  // as scripts/run.sh: the calibration's ~500 simulated s in ~50 s of wall time
+// 20x: this test asserts that the replay reproduces the live run, not the calibration's accuracy
+// (which slips at 20x on a loaded machine, e2e_calibration_test.cpp); the manager still
+// converges, and the ~600 simulated s take ~30 s of wall time.
+constexpr double kSpeed = 20.0;
 constexpr double kMooredS = 120.0;  // gyrocompassing, then the figure-eight
-
-/// Reads 127.0.0.1:port into `text` until `stop` (or the server closes).
-class TcpCapture {
- public:
-  explicit TcpCapture(int port) : thread_([this, port] { run(port); }) {}
-  ~TcpCapture() { stop(); }
-  void stop() {
-    stop_ = true;
-    if (thread_.joinable()) thread_.join();
-  }
-  const std::string& text() const { return text_; }  // after stop()
-
- private:
-  void run(int port) {
-    const int s = connect_loopback(port);
-    if (s < 0) return;
-    while (!stop_) {
-      pollfd p{s, POLLIN, 0};
-      if (poll(&p, 1, 100) <= 0) continue;
-      char buf[8192];
-      const ssize_t n = read(s, buf, sizeof buf);
-      if (n <= 0) break;
-      text_.append(buf, static_cast<std::size_t>(n));
-    }
-    close(s);
-  }
-  std::atomic<bool> stop_{false};
-  std::string text_;
-  std::thread thread_;
-};
-
-bool enable_recording_on_boot(const std::string& config_path) {
-  std::string text = navd_test::read_file(config_path);
-  const auto at = text.find("[recording]\n");
-  if (at == std::string::npos) return false;
-  text.insert(at + 12, "start_on_boot = true\n");
-  std::ofstream(config_path, std::ios::trunc) << text;
-  return true;
-}
 
 std::string navctl(const System& sys, const std::string& args) {
   std::string out;

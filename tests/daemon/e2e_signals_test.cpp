@@ -27,7 +27,7 @@ TEST(E2eSignals, SigtermStopsCleanlyAndPromptly) {
 }
 
 TEST(E2eSignals, SighupReopensOutputsNavigationUndisturbed) {
-  System sys({kSpeed, 0.0, {}});
+  System sys({kSpeed, 0.0, {}, kQuickAlignmentHeadingSigmaDeg});  // not about alignment
   ASSERT_TRUE(sys.start()) << sys.logs();
   const auto before = sys.wait_mode({"navigating"}, std::chrono::milliseconds(static_cast<int>(900.0 / kSpeed * 1000)));
   ASSERT_TRUE(before && before->value("mode", "") == "navigating") << sys.logs();

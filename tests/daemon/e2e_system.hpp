@@ -8,6 +8,7 @@
 #include <poll.h>
 
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <ctime>
@@ -17,6 +18,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "process_util.hpp"
@@ -33,6 +35,13 @@ constexpr double kDegToRad = M_PI / 180.0;
 /// inconsistent (overconfident) filter still fails by far.
 constexpr double kSigmaBound = 4.0;
 constexpr double kEarthRadiusM = 6'371'000.0;  // enough for metre-level differences over metres
+
+/// For the tests that are not about alignment: navd navigates once its heading sigma is below
+/// 1 deg (System::Options::fine_heading_sigma_deg) instead of its default 0.2 deg. On TRAJ03 in
+/// motion that is ~60 simulated s after the start instead of ~280 s (measured: heading sigma
+/// 1.06 deg at 54 s, 0.22 deg at 256 s). Every accuracy check after it stays against the sigma
+/// navd reports, which covers the less converged heading.
+constexpr double kQuickAlignmentHeadingSigmaDeg = 1.0;
 
 struct TruthRow {
   double t_s = 0, lat_deg = 0, lon_deg = 0, h_m = 0, yaw_deg = 0;
@@ -79,6 +88,9 @@ class System {
     double speed = 10.0;
     double moored_s = 300.0;
     std::vector<std::string> extra_emulator_args;
+    /// > 0: navd.toml's [alignment] fine_attitude_sigma_deg (the heading sigma at which navd
+    /// ends its fine alignment and navigates); 0 keeps navd's default (0.2 deg).
+    double fine_heading_sigma_deg = 0.0;
   };
 
   explicit System(Options o) : opt_(std::move(o)) {}
@@ -91,7 +103,16 @@ class System {
                                      "0"};
     argv.insert(argv.end(), opt_.extra_emulator_args.begin(), opt_.extra_emulator_args.end());
     emulator_ = std::make_unique<navd_test::Child>(argv, log_dir_ / "emulator.out", log_dir_ / "emulator.err");
-    return navd_test::wait_until([&] { return std::filesystem::exists(config_path()); }, 60s);
+    // The emulator writes navd.toml whole (temp file, rename): once it exists it is complete.
+    if (!navd_test::wait_until([&] { return std::filesystem::exists(config_path()); }, 60s)) return false;
+    if (opt_.fine_heading_sigma_deg > 0.0)
+      append_to_config("[alignment]\nfine_attitude_sigma_deg = " + fmt(opt_.fine_heading_sigma_deg) + "\n");
+    return true;
+  }
+
+  /// Appends TOML to DIR/navd.toml (a table the emulator does not write), before navd starts.
+  void append_to_config(const std::string& toml) const {
+    std::ofstream(config_path(), std::ios::app) << "\n" << toml;
   }
 
   /// Starts navd on DIR/navd.toml and waits until its control socket answers.
@@ -257,6 +278,48 @@ inline std::string read_tcp(int port, std::chrono::milliseconds wall) {
   return text;
 }
 
+/// Reads 127.0.0.1:port into `text` on a thread until stop() (or the server closes).
+class TcpCapture {
+ public:
+  explicit TcpCapture(int port) : thread_([this, port] { run(port); }) {}
+  ~TcpCapture() { stop(); }
+  TcpCapture(const TcpCapture&) = delete;
+  TcpCapture& operator=(const TcpCapture&) = delete;
+  void stop() {
+    stop_ = true;
+    if (thread_.joinable()) thread_.join();
+  }
+  const std::string& text() const { return text_; }  // after stop()
+
+ private:
+  void run(int port) {
+    const int s = connect_loopback(port);
+    if (s < 0) return;
+    while (!stop_) {
+      pollfd p{s, POLLIN, 0};
+      if (poll(&p, 1, 100) <= 0) continue;
+      char buf[8192];
+      const ssize_t n = read(s, buf, sizeof buf);
+      if (n <= 0) break;
+      text_.append(buf, static_cast<std::size_t>(n));
+    }
+    close(s);
+  }
+  std::atomic<bool> stop_{false};
+  std::string text_;
+  std::thread thread_;
+};
+
+/// navd.toml's [recording] gets start_on_boot = true: navd records from its first byte.
+inline bool enable_recording_on_boot(const std::string& config_path) {
+  std::string text = navd_test::read_file(config_path);
+  const std::string table = "[recording]\n";
+  const auto at = text.find(table);
+  if (at == std::string::npos) return false;
+  text.insert(at + table.size(), "start_on_boot = true\n");
+  std::ofstream(config_path, std::ios::trunc) << text;
+  return true;
+}
 
 // ---- for the fault and load tests ----------------------------------------------------------------
 

@@ -53,4 +53,4 @@ target_compile_definitions(tui_system_tmux_test PRIVATE
   NAVD_EXE="$<TARGET_FILE:navd>"
   NAVCTL_EXE="$<TARGET_FILE:navctl>")
 add_dependencies(tui_system_tmux_test navtui navsim navd navctl)
-gtest_discover_tests(tui_system_tmux_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 300)
+gtest_discover_tests(tui_system_tmux_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS e2e TIMEOUT 300 COST 100)  # ~95 s: started first so the e2e label fits its budget

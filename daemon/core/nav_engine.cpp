@@ -78,8 +78,11 @@ void NavEngine::on_imu(const ImuInput& in) {
 
 void NavEngine::on_aiding(const AidingInput& in) {
   // A GNSS fix is also the position to align at when none is configured.
-  if (const auto* g = std::get_if<nav::GnssPosition>(&in.m); g && g->fix_quality > 0 && !known_position_)
-    known_position_ = g->antenna;
+  if (const auto* g = std::get_if<nav::GnssPosition>(&in.m); g && g->fix_quality > 0) {
+    if (!known_position_) known_position_ = g->antenna;
+    gnss_satellites_ = g->satellites;
+    gnss_hdop_ = g->hdop;
+  }
   if (pending_.size() >= kMaxPending) {
     // Drop the oldest held measurement (never a command: those are few and must be answered).
     auto it = std::find_if(pending_.begin(), pending_.end(), [](const Pending& p) { return !p.is_command; });
@@ -242,6 +245,8 @@ void NavEngine::fill(NavSnapshot& s) const {
   s.last = last_;
   s.imu_gaps = imu_gaps_;
   s.imu_t_rx_ns = last_imu_rx_.ns;
+  s.gnss_satellites = gnss_satellites_;
+  s.gnss_hdop = gnss_hdop_;
 }
 
 }  // namespace navd

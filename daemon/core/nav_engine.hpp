@@ -83,6 +83,8 @@ class NavEngine {
   bool alignment_started_ = false;
   nav::Time last_imu_t_;
   nav::Time last_imu_rx_;
+  int gnss_satellites_ = -1;  ///< of the last GNSS fix received, for the GGA we send
+  double gnss_hdop_ = -1.0;
   bool have_imu_ = false;
 };
 

@@ -80,6 +80,8 @@ struct Epoch {
   bool position_valid = false;
   bool attitude_valid = false;
   bool gnss_in_use = false;
+  int gnss_satellites = -1;  ///< of the receiver's last fix, when GNSS is in use
+  double gnss_hdop = -1.0;
   ReferenceSolution ref;
   double speed_mps = 0.0;
   std::optional<double> course_deg;
@@ -132,6 +134,11 @@ class Builder {
     m.position = lat_lon();
     if (e_.position_valid) {
       m.fix_quality = static_cast<std::uint8_t>(e_.gnss_in_use ? nmea::FixQuality::gps : nmea::FixQuality::dead_reckoning);
+      // The receiver's satellites and HDOP while its fixes are in use: clients (gpsd among them)
+      // take fewer than 3 satellites, or none given, for no fix. Dead reckoning leaves both empty.
+      if (e_.gnss_in_use && e_.gnss_satellites >= 0 && e_.gnss_satellites <= 99)
+        m.satellites = static_cast<std::uint32_t>(e_.gnss_satellites);
+      if (e_.gnss_in_use && e_.gnss_hdop >= 0.0 && e_.gnss_hdop <= 99.9) m.hdop = e_.gnss_hdop;
       m.alt_msl_m = e_.ref.position.h_m;
       m.geoid_sep_m = 0.0;
     }
@@ -292,6 +299,8 @@ void NmeaComposer::compose(const NavSnapshot& snap, std::optional<std::int64_t> 
               (snap.mode == NavMode::navigating || snap.mode == NavMode::dead_reckoning ||
                snap.mode == NavMode::free_inertial);
   e.gnss_in_use = snap.mode == NavMode::navigating;
+  e.gnss_satellites = snap.gnss_satellites;
+  e.gnss_hdop = snap.gnss_hdop;
 
   // The time the schedule runs on: UTC when known, else the solution's; without either
   // (not aligned and no UTC) nothing can be due.

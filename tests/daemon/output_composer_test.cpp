@@ -167,6 +167,33 @@ TEST(OutputComposer, NavigatingClaimsGnssQuality) {
   EXPECT_EQ(prdid[2], "90.00");
 }
 
+TEST(OutputComposer, GgaCarriesTheReceiversSatellitesAndHdopWhileItsFixesAreUsed) {
+  const auto with_receiver = [](NavSnapshot& s) {
+    s.gnss_satellites = 9;
+    s.gnss_hdop = 0.8;
+  };
+  auto m = compose_once(NavMode::navigating, all_sentences_1hz(), kUtc0Ns, with_receiver);
+  const auto& gga = std::get<nmea::Gga>(m.at("GGA").msg);
+  ASSERT_TRUE(gga.satellites);
+  EXPECT_EQ(*gga.satellites, 9u);
+  ASSERT_TRUE(gga.hdop);
+  EXPECT_NEAR(*gga.hdop, 0.8, 0.05);
+  // Dead reckoning: no receiver in the solution, so neither is claimed.
+  auto dr = compose_once(NavMode::dead_reckoning, all_sentences_1hz(), kUtc0Ns, with_receiver);
+  const auto& gga_dr = std::get<nmea::Gga>(dr.at("GGA").msg);
+  EXPECT_FALSE(gga_dr.satellites);
+  EXPECT_FALSE(gga_dr.hdop);
+  // A receiver that did not report them, or reported nonsense: empty fields, the sentence still sent.
+  auto absurd = compose_once(NavMode::navigating, all_sentences_1hz(), kUtc0Ns, [](NavSnapshot& s) {
+    s.gnss_satellites = 400;
+    s.gnss_hdop = std::nan("");
+  });
+  const auto& gga_absurd = std::get<nmea::Gga>(absurd.at("GGA").msg);
+  EXPECT_FALSE(gga_absurd.satellites);
+  EXPECT_FALSE(gga_absurd.hdop);
+  EXPECT_TRUE(gga_absurd.position);
+}
+
 TEST(OutputComposer, DeadReckoningAndFreeInertialSayEstimated) {
   for (NavMode mode : {NavMode::dead_reckoning, NavMode::free_inertial}) {
     auto m = compose_once(mode);

@@ -77,12 +77,6 @@ void NavEngine::on_imu(const ImuInput& in) {
 }
 
 void NavEngine::on_aiding(const AidingInput& in) {
-  // A GNSS fix is also the position to align at when none is configured.
-  if (const auto* g = std::get_if<nav::GnssPosition>(&in.m); g && g->fix_quality > 0) {
-    if (!known_position_) known_position_ = g->antenna;
-    gnss_satellites_ = g->satellites;
-    gnss_hdop_ = g->hdop;
-  }
   if (pending_.size() >= kMaxPending) {
     // Drop the oldest held measurement (never a command: those are few and must be answered).
     auto it = std::find_if(pending_.begin(), pending_.end(), [](const Pending& p) { return !p.is_command; });
@@ -140,6 +134,14 @@ void NavEngine::apply_due(nav::Time t, nav::Time t_rx) {
 void NavEngine::apply(const AidingInput& in) {
   const nav::MeasurementKind k = kind_of(in.m);
   const nav::Time tv = time_of_validity(in.m);
+  // A GNSS fix is also the position to align at when none is configured. Taken when the fix is
+  // applied, not when it arrives: the nav thread may see an aiding input before IMU samples
+  // received earlier, and a replay feeding the records in order must reach the same state.
+  if (const auto* g = std::get_if<nav::GnssPosition>(&in.m); g && g->fix_quality > 0) {
+    if (!known_position_) known_position_ = g->antenna;
+    gnss_satellites_ = g->satellites;
+    gnss_hdop_ = g->hdop;
+  }
   if (!alignment_started_) {
     nav::UpdateResult r;
     r.status = nav::UpdateStatus::RejectedNotReady;

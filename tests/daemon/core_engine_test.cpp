@@ -3,6 +3,7 @@
 // thread can produce give bit-identical solutions).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include "daemon/core/nav_engine.hpp"
@@ -77,6 +78,21 @@ nav::Solution play(const Feed& f, const navd::DaemonConfig& cfg, unsigned seed, 
   return e.navigator().solution();
 }
 
+/// Plays the feed as the live navigation thread can see it: it drains the aiding queue before it
+/// pops the IMU samples waiting in theirs, so an aiding input may reach the engine before up to
+/// `ahead` IMU samples that were received earlier (a replay feeds the records strictly in order).
+nav::Solution play_eager(const Feed& f, const navd::DaemonConfig& cfg, unsigned seed, std::size_t ahead) {
+  navd::NavEngine e(cfg, nav::DvlCalibration{});
+  std::mt19937 rng(seed);
+  std::size_t a = 0;
+  for (std::size_t k = 0; k < f.imu.size(); ++k) {
+    const std::size_t horizon = std::min(f.imu.size() - 1, k + rng() % (ahead + 1));
+    while (a < f.aiding.size() && f.aiding[a].t_rx < f.imu[horizon].t_rx) e.on_aiding(f.aiding[a++]);
+    e.on_imu(f.imu[k]);
+  }
+  return e.navigator().solution();
+}
+
 TEST(NavEngine, AlignsFromFirstFixAndNavigates) {
   const Feed f = make_feed(400.0);
   const navd::DaemonConfig cfg = vehicle_config();
@@ -116,6 +132,22 @@ TEST(NavEngine, InterleavingDoesNotChangeTheSolution) {
   EXPECT_EQ(a.rpy_rad.z(), c.rpy_rad.z());
   EXPECT_EQ(a.counters.count(nav::MeasurementKind::Dvl, nav::UpdateStatus::Accepted),
             c.counters.count(nav::MeasurementKind::Dvl, nav::UpdateStatus::Accepted));
+}
+
+TEST(NavEngine, AidingSeenBeforeEarlierImuSamplesChangesNothing) {
+  // The first GNSS fix (the position to align at) taken on arrival would start the alignment
+  // samples earlier than a replay does; every effect of an input waits for its turn instead.
+  const Feed f = make_feed(120.0);
+  const navd::DaemonConfig cfg = vehicle_config();
+  const nav::Solution in_order = play(f, cfg, 1, false);
+  for (unsigned seed : {4u, 5u}) {
+    const nav::Solution eager = play_eager(f, cfg, seed, 20);
+    EXPECT_EQ(in_order.position.lat_rad, eager.position.lat_rad) << seed;
+    EXPECT_EQ(in_order.position.lon_rad, eager.position.lon_rad) << seed;
+    EXPECT_EQ(in_order.position.h_m, eager.position.h_m) << seed;
+    EXPECT_EQ(in_order.rpy_rad.z(), eager.rpy_rad.z()) << seed;
+    EXPECT_EQ(in_order.velocity_n_mps.x(), eager.velocity_n_mps.x()) << seed;
+  }
 }
 
 TEST(NavEngine, CommandsAreAnswered) {

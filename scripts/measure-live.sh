@@ -3,7 +3,7 @@
 # plays TRAJ03 aligning in motion, navd runs from the emulator's navd.toml with one NMEA TCP
 # client reading; once navd navigates, for WINDOW seconds (default 60): navd's CPU (utime + stime
 # of both threads from /proc/PID/stat), RSS (VmRSS, VmHWM), the time-sync offset and jitter
-# against the emulated PPS (navctl status, once a second), and navd's own output-latency line
+# against the emulated PPS (navctl status, every 10 s), and navd's own output-latency line
 # (IMU bytes received -> NMEA handed to the sinks, p50 / p99 / max).
 #   scripts/measure-live.sh [WINDOW_S]      (builds first; NAVD_BUILD_DIR to use another build)
 set -euo pipefail
@@ -50,8 +50,10 @@ cpu_ticks() { awk '{ print $14 + $15 }' "/proc/$navd_pid/stat"; }
 t0_ticks=$(cpu_ticks); t0=$(date +%s.%N)
 offsets=()
 echo "navigating; measuring for $window_s s..."
-for _ in $(seq 1 "$window_s"); do
-  sleep 1
+# The time-sync offset every 10 s only: a status request is built on navd's I/O thread, and
+# polling it every second would put its cost into the output latency being measured.
+for _ in $(seq 1 $(( (window_s + 9) / 10 ))); do
+  sleep 10
   offsets+=("$("${navctl[@]}" status --json 2>/dev/null | grep -o '"time_sync":{[^}]*}' | number offset_s)")
 done
 t1_ticks=$(cpu_ticks); t1=$(date +%s.%N)

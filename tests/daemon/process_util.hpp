@@ -19,8 +19,8 @@
 #include <thread>
 #include <vector>
 
-#include "tests/common/read_file.hpp"
-#include "tests/common/temp_dir.hpp"
+#include "../common/read_file.hpp"
+#include "../common/temp_dir.hpp"
 
 namespace navd_test {
 

@@ -44,7 +44,7 @@ struct NavSnapshot {
   std::uint64_t steps = 0;
   std::int64_t imu_t_rx_ns = 0;  ///< receive stamp of the newest IMU sample in this solution (latency)
   double step_time_max_us = 0.0; ///< longest propagate+updates over the last second
-  int gnss_satellites = -1;      ///< satellites used by the last GNSS fix received (-1: not reported)
+  int gnss_satellites = -1;      ///< satellites used by the last GNSS fix applied (-1: not reported)
   double gnss_hdop = -1.0;       ///< its HDOP (-1: not reported)
 };
 

@@ -1,7 +1,5 @@
 // Helpers for the recording and store tests: a private temp directory, file bytes.
 #pragma once
-#include <unistd.h>
-
 #include <cstdint>
 #include <cstdlib>
 #include <filesystem>
@@ -10,27 +8,19 @@
 #include <string>
 #include <vector>
 
+#include "../common/temp_dir.hpp"
+
 namespace navd::record::test {
 
-/// mkdtemp directory, removed with everything in it at the end of the test.
+/// The common private directory (tests/common/temp_dir.hpp), seen as a std::filesystem::path:
+/// these tests build their file names with path arithmetic.
 class TempDir {
  public:
-  TempDir() {
-    std::string tmpl = (std::filesystem::temp_directory_path() / "navd-record-XXXXXX").string();
-    if (::mkdtemp(tmpl.data()) == nullptr) std::abort();
-    path_ = tmpl;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-  std::string str() const { return path_.string(); }
+  std::filesystem::path path() const { return dir_.path(); }
+  std::string str() const { return dir_.path(); }
 
  private:
-  std::filesystem::path path_;
+  test_support::TempDir dir_{"navd-record"};
 };
 
 inline std::vector<std::uint8_t> read_bytes(const std::filesystem::path& p) {

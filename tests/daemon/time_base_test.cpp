@@ -32,11 +32,13 @@ TEST(TimeBase, WallDurationsNeverZeroNegativeOrUndefined) {
 }
 
 TEST(TimeBase, ScaledClockRunsFasterFromItsOrigin) {
-  const navd::TimeBase fast(10.0);
-  const std::int64_t a = fast.now();
-  const std::int64_t b = fast.now();
-  EXPECT_GE(b, a);  // monotonic
-  EXPECT_EQ(navd::TimeBase(1.0).from_mono(123456789), 123456789);  // identity at scale 1
+  const navd::TimeBase real(1.0), fast(10.0);
+  EXPECT_EQ(real.from_mono(123456789), 123456789);  // identity at scale 1
+  // One wall second after a common instant is ten seconds on the 10x base: the difference of two
+  // mapped instants is ten times theirs, whatever the origin.
+  const std::int64_t m = drivers::mono_now_ns();
+  EXPECT_NEAR(static_cast<double>(fast.from_mono(m + 1'000'000'000) - fast.from_mono(m)), 10e9, 1.0);
+  EXPECT_EQ(fast.to_wall_duration(fast.from_mono(m + 1'000'000'000) - fast.from_mono(m)), 1'000'000'000);
 }
 
 }  // namespace

@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -163,8 +164,8 @@ struct Expected {
 class EmulateProcess : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
-    dir_ = emulate_test::temp_dir("emulate_test");
-    ASSERT_FALSE(dir_.empty());
+    run_dir_ = std::make_unique<test_support::TempDir>("emulate_test");
+    dir_ = run_dir_->path();
     std::vector<std::string> args = {NAVSIM_EXE, "emulate", "--speed", "20", "--moored-s", "10", "--run-dir", dir_,
                                      "--dvl-port", "0", "--nmea-port", "0"};
     args.insert(args.end(), kScenarioFlags.begin(), kScenarioFlags.end());
@@ -181,17 +182,18 @@ class EmulateProcess : public ::testing::Test {
       }
     }
     if (child_.out_fd >= 0) ::close(child_.out_fd);
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
+    run_dir_.reset();
   }
   static const Expected& expected() {
     static const Expected e;
     return e;
   }
+  static std::unique_ptr<test_support::TempDir> run_dir_;  // the suite's, shared by its tests
   static std::string dir_;
   static Child child_;
   static std::string ready_line_;
 };
+std::unique_ptr<test_support::TempDir> EmulateProcess::run_dir_;
 std::string EmulateProcess::dir_;
 Child EmulateProcess::child_;
 std::string EmulateProcess::ready_line_;

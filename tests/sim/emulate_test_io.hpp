@@ -1,6 +1,5 @@
 // What the emulator's tests use to reach its transports as navd would: a pty opened raw and
-// non-blocking, a TCP client and a UDP receiver on loopback (and a run directory that outlives a
-// test, for a suite's shared emulator).
+// non-blocking, a TCP client and a UDP receiver on loopback.
 #pragma once
 #include <arpa/inet.h>
 #include <fcntl.h>
@@ -10,18 +9,9 @@
 #include <unistd.h>
 
 #include <cstdint>
-#include <cstdlib>
-#include <filesystem>
 #include <string>
 
 namespace emulate_test {
-
-/// A fresh directory under the system's temporary directory ("" if it cannot be made).
-inline std::string temp_dir(const std::string& prefix) {
-  std::string t = (std::filesystem::temp_directory_path() / (prefix + ".XXXXXX")).string();
-  if (!::mkdtemp(t.data())) return {};
-  return t;
-}
 
 /// The pty at path, read-only, raw (no line discipline: KVH frames are binary), non-blocking.
 inline int open_tty(const std::string& path) {

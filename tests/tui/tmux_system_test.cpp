@@ -20,6 +20,7 @@
 #include <iostream>
 #include <regex>
 #include <set>
+#include <thread>
 #include <vector>
 
 #include "doc_region.hpp"
@@ -279,8 +280,28 @@ TEST(TuiSystem, PilotCalibratesWithKeysAndTheStoreHoldsWhatWasAccepted) {
   screens.add("Step 4, the confirmation says what will be written", s);
   const json at_confirm = sys.status().value_or(json());
   ASSERT_TRUE(at_confirm.is_object());
-  small.keys("y");
-  ASSERT_TRUE(small.wait_for("accepted γ, k; stored now", 30s)) << small.capture();
+  // navtui cancels a pending confirmation when navd's calibration state changes under it (the
+  // verdict can flip converged -> collecting -> converged on a loaded machine): the pilot then
+  // confirms again, and so does the test, a few times at most.
+  bool accepted = false;
+  for (int attempt = 0; attempt < 3 && !accepted; ++attempt) {
+    small.keys("y");
+    const auto until = std::chrono::steady_clock::now() + 30s;
+    while (std::chrono::steady_clock::now() < until) {
+      const std::string now = small.capture();
+      if (has(now, "accepted γ, k; stored now")) {
+        accepted = true;
+        break;
+      }
+      if (has(now, "confirm again")) {
+        small.keys("Enter");
+        ASSERT_TRUE(small.wait_for("only=gamma,k")) << small.capture();
+        break;
+      }
+      std::this_thread::sleep_for(200ms);
+    }
+  }
+  ASSERT_TRUE(accepted) << small.capture();
   EXPECT_TRUE(navd_test::read_file(sys.dir() + "/state/calibration.toml").size() > 0);  // navd saved it
   screens.add("Step 4, after the accept: the stored calibration", small.capture());
 

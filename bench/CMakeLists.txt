@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # One benchmark program per room, each listed.
 add_executable(bench_nav bench_nav.cpp)
 target_include_directories(bench_nav PRIVATE ${PROJECT_SOURCE_DIR}/tests/nav)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The daemon's per-sample path on the I/O and navigation threads, without the threads: bytes of
 // every sensor -> SensorChannel (parser, clock model, bridge) -> NavEngine (core) -> NMEA
 // composer, fed with the simulator's wire bytes at their receive stamps (tests/daemon/

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // KVH 1750/1775 parser throughput (Google Benchmark): MB/s and ns per message
 // over a pre-encoded stream fed in transport-sized chunks. Target >= 100 MB/s
 // (a 921600-baud KVH stream is about 0.09 MB/s).

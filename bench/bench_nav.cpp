@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cost of the navigation core per IMU sample and per update (Google Benchmark).
 // Run: build/bench/bench_nav --benchmark_min_time=2
 #include <benchmark/benchmark.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Cost of one 1630 s TRAJ03 simulation (issue 3 budget: <= 1 s wall on one core for sim + filter),
 // split into truth construction, sensor-stream generation and the full run through the filter.
 #include <benchmark/benchmark.h>

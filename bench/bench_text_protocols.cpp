@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Throughput of the text-protocol parsers (MB/s via bytes_per_second, and
 // ns per decoded message via the "ns_per_msg" counter). Target: >= 100 MB/s
 // each. Inputs are realistic streams built in memory (no file I/O timed).

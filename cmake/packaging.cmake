@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Install rules to FHS paths and the Debian package (CPack DEB).
 #
 #   cmake --build build && DESTDIR=/tmp/stage cmake --install build   # staged install

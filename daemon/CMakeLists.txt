@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # navd, the on-board daemon: one library per job, the navd and navctl programs.
 find_package(Boost 1.74 REQUIRED)
 find_package(tomlplusplus REQUIRED)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # One folder per protocol family, each a small library.
 add_subdirectory(common)
 add_subdirectory(nmea)

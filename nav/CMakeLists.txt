@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The navigation core: Eigen, GeographicLib and the standard library only. Sources listed: a
 # deleted or misspelt file breaks the build instead of shrinking the core.
 add_library(nav STATIC

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Alignment phase machine used by the Navigator:
 //   Coarse  - moored: inertial-frame gyrocompassing (InertialFrameAligner) over
 //             AlignmentConfig::coarse_duration_s; under way (GNSS speed above

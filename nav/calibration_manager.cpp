@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "nav/calibration_manager.hpp"
 
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // DVL calibration manager: navigate mode (stored calibration held as consider states with its
 // small uncertainty) and calibrate mode (states restarted with the prior uncertainty and
 // estimated online). Publishes, for the operator's wizard: state with reason, per-parameter

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Chi-square quantiles for innovation gating (computed once at configuration, not per sample),
 // from Boost.Math's chi_squared distribution (header-only; errors return NaN, never throw).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Plain option structs for the navigation core, in physical units, with defaults.
 // The daemon and simulator fill them from TOML; the core never reads files.
 #pragma once

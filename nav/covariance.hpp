@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Covariance propagation that uses the transition's block structure (docs/navigation.md,
 // "Covariance propagation cost"). Only the 15 INS states (position, velocity, attitude, gyro and
 // accelerometer bias) are coupled by F; every other state (DVL calibration, GNSS error, DVL time

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // WGS84 Earth model from GeographicLib: normal gravity, radii of curvature, Earth rate,
 // transport rate, and geodetic <-> local NED helpers. All angles in radians.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Continuous-time INS error model F (Groves 2013 sec. 14.2.4, local-navigation-frame form,
 // re-derived for our sign convention in docs/navigation.md) and its process noise.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Closed-loop error-state Kalman filter around the strapdown mechanization (Groves 2013
 // ch. 14.1-14.2): the whole-value estimate lives in the mechanization and the bias /
 // calibration estimates; the filter keeps only the error covariance P. After every accepted

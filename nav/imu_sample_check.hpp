@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The one plausibility rule for an IMU sample entering the navigation core (mechanization and
 // both coarse aligners): a sample that fails it is refused whole and leaves the state untouched.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Coning, sculling and rotation compensation of IMU increments: the one implementation used by
 // the strapdown mechanization and both coarse aligners.
 //

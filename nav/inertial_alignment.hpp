@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Static / moored self-alignment from the IMU alone: levelling and gyrocompassing in the
 // inertial frame, which keeps working while the vessel rolls, pitches and heaves at its mooring.
 //

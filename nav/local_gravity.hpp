@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Normal gravity for the 100 Hz mechanization without evaluating GeographicLib's model (a
 // closed-form ellipsoidal series, ~0.3 us) at every sample: the model is evaluated exactly at a
 // reference point and extrapolated to first order from there (docs/navigation.md, "Gravity").

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The kinds of measurement the core takes; per-kind tables (gates, counters, diagnostics) are
 // sized by kMeasurementKinds so a new kind can never index past their end.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Measurement models: pure functions of the nominal state and one measurement, returning the
 // innovation y = z - h(x_est), its Jacobian H (y ~ H dx + noise, dx = true - estimate) and R.
 // Each H is checked against a numerical Jacobian in tests/nav/jacobian_test.cpp.

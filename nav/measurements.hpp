@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Inputs to the navigation core: IMU increments and aiding measurements, each with its own
 // time of validity on the one nav::Time base. Units in names; frames: n = NED, b = body FRD,
 // d = DVL instrument frame (x forward, y right, z down when perfectly mounted).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // In-motion coarse alignment from GNSS velocity when the vehicle is already under way.
 //
 // Heading: the GNSS course over ground, averaged over the window as vector pairs {speed * body x

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The navigation core's one entry point. The simulator, the replay tool and the daemon's
 // 100 Hz thread all call it the same way:
 //   Navigator nav(config);

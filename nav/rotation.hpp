@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Small rotation helpers. Frames: NED navigation frame n, body FRD b, DVL frame d.
 // C_a_b takes b-frame vectors to frame a (v_a = C_a_b v_b). Euler angles ZYX (yaw, pitch, roll).
 #pragma once

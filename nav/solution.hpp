@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the core publishes after every step: the snapshot the daemon, the simulator, the
 // replay tool and the TUI read. Plain data, copyable, no pointers.
 #pragma once

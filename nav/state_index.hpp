@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Error-state vector layout (see docs/navigation.md). Errors are true minus estimate:
 //   r_true = r_est (+) dr  with dr in metres North, East, Down
 //   v_true = v_est + dv (NED, m/s)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Strapdown inertial mechanization in the local-level NED frame (Savage 1998; Groves 2013
 // ch. 5.4): delta-angle/delta-velocity increments, rotation, coning and sculling
 // corrections (nav/increment_corrections.hpp), quaternion attitude, Earth-rate, transport-rate and Coriolis terms,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navd's one time type: int64 nanoseconds on one (monotonic) time base.
 // UTC/GPS time is a different type and is never mixed in silently.
 #pragma once

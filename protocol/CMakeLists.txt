@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The control socket's message types and their JSON, plus a blocking client. nlohmann_json
 # only: the TUI links it without nav/ or Eigen.
 find_package(nlohmann_json 3 REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A small blocking client of the control socket (navctl, tests): connect to the Unix socket,
 // send a request, wait for its reply while skipping telemetry lines and other replies, all
 // with deadlines. POSIX sockets only, no exceptions. (The TUI has its own non-blocking client.)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The calibration history (docs/protocol.md, "history"): the four parameters' estimate and sigma
 // and the track in local metres since the calibration started, so a client that connects
 // mid-calibration can draw its plots from the beginning.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One list of an object's keys for both directions. A struct's `fields(visit, s)` names each
 // member once (`visit("lat_deg", s.lat_deg)`); JsonWrite turns the visit into a JSON object and
 // JsonRead into JsonReader reads, so a key cannot be written under one name and read under

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reading a JSON object field by field without exceptions: a missing or mistyped key records
 // one error naming its path ("calibration.sigma.scale_factor: missing"); the first error wins
 // and later reads become no-ops. Unknown extra keys are ignored (forward compatibility).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The four DVL calibration parameters by their protocol names, in the core's order
 // (nav::CalParam: alpha roll, beta pitch, gamma heading misalignment, k scale-factor error).
 #pragma once

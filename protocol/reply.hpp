@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What navd sends (docs/protocol.md, "Replies" and "Telemetry"): replies
 // {"protocol":"navd.v1","type":"reply","id":N,"ok":...,"error":"...","result":{...}} and
 // telemetry lines {"protocol":"navd.v1","type":"telemetry", ...Status}.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "protocol/reply.hpp"
 
 #include "protocol/json_reader.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Requests to navd over the control socket (docs/protocol.md, "Requests"):
 // {"protocol":"navd.v1","id":N,"cmd":"...", ...arguments}.
 #pragma once

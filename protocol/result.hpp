@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A value or the reason there is none: what every parse and client call returns instead of
 // throwing (the TUI and the daemon's I/O loop must never see an exception from the protocol).
 #pragma once

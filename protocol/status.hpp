@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The telemetry/status object of the control socket (docs/protocol.md, "Status"): what navd
 // knows about its solution, calibration, sensors, time sync, outputs and recording, in the
 // crew's units (degrees, metres, seconds). Plain data without nav/ or Eigen, so the TUI can use

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Status <-> JSON (docs/protocol.md, "Status"). Writing never fails; parsing tolerates unknown
 // extra keys and reports the first missing or mistyped key by its path.
 #pragma once

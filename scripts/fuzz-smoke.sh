@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Builds every libFuzzer target (tests/fuzz/fuzz_*.cpp, NAVD_BUILD_FUZZ=ON,
 # clang) in build-fuzz/ and runs each one for a bounded time; fails on the
 # first crash, leak or sanitizer report. Generic: any fuzz_* target that the

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Measures navd on the emulated vehicle at speed 1 (docs/performance.md, "Live"): the emulator
 # plays TRAJ03 aligning in motion, navd runs from the emulator's navd.toml with one NMEA TCP
 # client reading; once navd navigates, for WINDOW seconds (default 60): navd's CPU (utime + stime

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # Reproduces every number in docs/results.md: the paper's Monte Carlo test sets (tables 3-6)
 # under its conditions, with GNSS Doppler velocity, under the realistic GNSS scenario, the
 # calibration effect (figures 3-4) and the GNSS-outage test (tables 9-11). About 25 minutes on

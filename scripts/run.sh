@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The README's main job: the whole system on a simulated vehicle. `navsim emulate` plays the
 # paper's TRAJ03 figure-eight with the sea-trial DVL mounting over real ptys, a TCP DVL server and
 # a simulated PPS; navd aligns itself (moored in waves), the calibration is started through the

@@ -1,4 +1,5 @@
 #!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
 # The README's test command: installs what is missing, builds, runs every test with CTest, then
 # runs every libFuzzer target for a short, bounded time (FUZZ_SECONDS each, default 10).
 set -euo pipefail

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The simulation framework (library `sim`) and the `navsim` command.
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)

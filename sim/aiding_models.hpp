@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Aiding-sensor models: DVL bottom track, GNSS position and Doppler velocity, pressure depth.
 // Each model turns a TruthState into the nav:: measurement type at the same time of validity.
 //   DVL    (1 + k) v_d = C_d_b (C_b_n v_n + w_nb_b x l_dvl_b) + n,  C_b_d = Rz(g) Ry(b) Rx(a)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The paper's calibration trajectories (section 3.4, figure 6) and two test trajectories.
 // All start and end at rest (smooth acceleration to the cruise speed and back) so the first
 // and last IMU samples are smooth too. Built-in shapes are scaled to the requested length.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Command-line options shared by navsim's subcommands: a scenario file plus flags that override
 // single values of it (flags win over the file, the file over the built-in defaults).
 #pragma once

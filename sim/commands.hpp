@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navsim subcommands that drive the navigation core: run, calibration-effect, outage
 // (montecarlo: sim/montecarlo_command.hpp).
 #pragma once

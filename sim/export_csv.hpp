@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `navsim export`: the truth and every sensor stream as CSV files with one header line each.
 // File and column names are a contract with other tools (tests/sim/export_test.cpp checks them):
 //   truth.csv  t_s,lat_deg,lon_deg,h_m,vn_mps,ve_mps,vd_mps,roll_deg,pitch_deg,yaw_deg

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Error-free IMU increments from the truth: dtheta_b = integral of w_ib_b and dvel_b = integral of
 // f_b over (t - dt, t], by 3-point Gauss-Legendre quadrature (exact for polynomials of degree 5;
 // error ~ (w dt)^6 / 2e6 relative for a sinusoid of frequency w: < 1e-14 for the 0.01 s interval

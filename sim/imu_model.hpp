@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // IMU error model applied to ideal increments, per axis and independent between axes:
 //   bias = b_turn_on + b_gm + b_rw
 //     b_turn_on ~ N(0, initial sigma), constant for the run

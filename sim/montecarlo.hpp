@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `navsim montecarlo`: the paper's test sets (section 3.6) on the three trajectories, in a
 // std::thread pool, reproducibly (each run's seed depends only on the master seed, the
 // trajectory and the run index, never on scheduling).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `navsim montecarlo` (one run or one shard of it) and `navsim montecarlo-merge` (the shards
 // into the whole run's report).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a Monte Carlo output directory records: what was run (montecarlo.json) and one row per
 // run (runs.csv). Every report (summary.json, summary.md, plots) is computed from these two
 // alone, so `navsim montecarlo-merge`, which reads them back from the shards, writes the same

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A Monte Carlo output directory. One whole run (shard 1/1) or a merge of all shards writes
 //   montecarlo.json (what was run), runs.csv, summary.json, summary.md, plots.gp (+ PNGs with gnuplot);
 // a shard writes montecarlo.json (with its "I/N"), its own runs.csv and partial_summary.json

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Per-trajectory statistics of Monte Carlo rows: what summary.json and summary.md report.
 #pragma once
 #include <array>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navsim: the simulation command. Subcommands:
 //   export      truth + sensor streams as CSV
 //   run         one simulation through nav::Navigator (JSON with --json)

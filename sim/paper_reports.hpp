@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reproductions of the paper's figures 3-4 (`navsim calibration-effect`) and tables 9-11
 // (`navsim outage`) on top of run_simulation.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Deterministic random numbers for the simulator. std::mt19937_64 is fully specified by the
 // standard; its distributions are not, so uniform and normal deviates are implemented here
 // (53-bit uniform; Marsaglia polar method for the normal), which makes every simulated data set

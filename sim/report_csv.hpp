@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // runs.csv: one line per Monte Carlo run. Numbers are written in the shortest form that reads
 // back to the same double (std::to_chars), so shards merged from their runs.csv compute exactly
 // the statistics of one unsharded run.

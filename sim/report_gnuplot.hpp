@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Monte Carlo plots (like the paper's figures 8-15: per-run angle and scale-factor errors),
 // drawn by gnuplot from runs.csv with its columns found by name in the header.
 #pragma once

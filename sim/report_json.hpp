@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // summary.json (per-trajectory statistics) and montecarlo.json (what was run) of a Monte Carlo.
 #pragma once
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // summary.md: the Monte Carlo statistics next to the paper's tables 3-6.
 #pragma once
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The report of one simulation run: the `navsim run --json` object and the history plots.
 // Shared by `navsim run` and the paper reproductions (sim/paper_reports.hpp).
 #pragma once

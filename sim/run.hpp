@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One simulation through the navigation core: the scenario's truth and sensor streams are fed
 // to nav::Navigator in time order (each measurement right after the IMU sample of its time of
 // validity), and the result is compared with the truth. Reused by `navsim run`, `navsim

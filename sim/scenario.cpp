@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // TOML scenario reader: one Section per table; every key read is remembered and any key left
 // over is an error ("unknown key"), so typos never pass silently.
 #include "sim/scenario.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A simulation scenario: everything one run needs, in physical units, with defaults that are
 // the paper's conditions (section 3.5-3.6, tables 1 and 7). Filled from TOML files under
 // config/sim/ (scenario_toml.cpp) and overridden by command-line flags.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Builds the truth of a scenario and every sensor stream it produces, in time order.
 // Time base: nav::Time 0 = trajectory start; the IMU ticks every round(1e9 / rate_hz) ns and
 // every aiding measurement is valid on an IMU tick (k-th sample of a sensor at rate r is at the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // C-infinity smooth step used to blend speeds and turn rates (all derivatives continuous).
 //   S(x) = f(x) / (f(x) + f(1 - x)),  f(x) = exp(-1/x) for x > 0, else 0.
 // S = 0 for x <= 0, 1 for x >= 1, every derivative vanishes at both ends, and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Horizontal manoeuvre of a surface vehicle as a concatenation of smooth segments.
 // A segment blends its speed from speed_start to speed_end over its whole duration and, for
 // turns, ramps the yaw rate up to its plateau over turn_blend_s and back down over the last

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reference ("true") motion of the IMU reference point on WGS84, from the trajectory's analytic
 // derivatives plus the wave motion. Shares nothing with nav/'s mechanization except the Earth
 // model (nav/earth.hpp: radii, normal gravity, Earth rate, transport rate).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Wave-induced roll, pitch and heave of a vessel at the surface, as a sum of sinusoids whose
 // amplitudes follow a JONSWAP spectrum (gamma = 1 gives Pierson-Moskowitz), with seeded random
 // phases and directions. Each component of frequency w, amplitude a (heave, m) and relative

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `navsim export --wire`: the sensor streams as the real sensors' wire formats,
 // written with the drivers' own encoders so that the daemon can later be fed by the simulator:
 //   imu.kvh       KVH 1750 format A binary, one 36-byte frame per IMU sample: delta angle in rad

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The bytes of each simulated sensor message, made with the drivers' own encoders; used by both
 // `navsim export --wire` (sim/wire_export.hpp) and `navsim emulate` (sim/emulate/), so a recording
 // and a live emulated run carry the very same sentences:

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Tests mirror the tree: one folder per room, each listed.
 add_subdirectory(nav)
 add_subdirectory(drivers)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # navtui, the calibration pilot's terminal UI: a client of navd's control socket through
 # navd_protocol only (no nav/, no Eigen, no daemon headers).
 set(CURSES_NEED_NCURSES TRUE)

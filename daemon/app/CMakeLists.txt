@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # navd: the daemon's main, its live wiring and the replay.
 add_library(navd_app STATIC
   command_mapping.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "daemon/app/command_mapping.hpp"
 
 #include "nav/config.hpp"

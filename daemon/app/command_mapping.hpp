@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Control-socket requests that the navigation engine executes, as engine commands. One mapping
 // for the live daemon and the replay (which re-applies the commands recorded as markers).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navd live: one Asio io_context thread (transports, PPS, timers, signals, NMEA outputs, control
 // socket, recorder) and the navigation thread (NavThread). This object wires them together; each
 // part does its own job in its own module.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navd: the on-board navigation daemon.
 //   navd --config FILE                 run in the foreground (logs to stderr; journald picks them up)
 //   navd --check-config FILE           validate, print the resolved configuration, exit 0 or 78

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `navd --replay FILE... [--speed N|max]`: a recording through the very same sensor channels
 // (parsers, clock model, bridges) and navigation engine as the live daemon, on one thread. At
 // max speed it is deterministic: two replays give byte-identical NMEA output and identical final

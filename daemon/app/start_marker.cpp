@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "daemon/app/start_marker.hpp"
 
 #include <nlohmann/json.hpp>

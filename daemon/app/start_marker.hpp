@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The first record of a recording: the DVL calibration navd was running with, so that a replay
 // starts its engine exactly as the live daemon did.
 #pragma once

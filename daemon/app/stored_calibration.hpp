@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The calibration navd starts with: the stored one from the state directory, or, when there is
 // none (or it is unreadable), the zero calibration with the uncalibrated-mounting prior sigma.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The navigation time base: CLOCK_MONOTONIC in ns, or, in simulation only, monotonic time run
 // `time_scale` times faster from the moment navd started (the emulator plays its vehicle N times
 // faster; rates, latencies and the clock model then stay physically consistent). Every stamp

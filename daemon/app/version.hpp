@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navd's version, from the project version in CMake.
 #pragma once
 

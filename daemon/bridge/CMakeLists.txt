@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # drivers:: message -> nav:: measurement, one pure mapping per protocol family, plus the time
 # hint the sensor channel resolves with the clock model (validity_time.hpp).
 add_library(navd_bridge STATIC

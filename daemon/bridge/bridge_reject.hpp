@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Why a bridge (drivers:: message -> nav:: measurement) produced no measurement. The sensor
 // channel counts these per sensor, by name (to_string), in the health telemetry.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "daemon/bridge/depth_bridge.hpp"
 
 #include <cmath>

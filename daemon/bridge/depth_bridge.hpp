@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Depth sensors (drivers/depth) -> nav::Depth, the pressure depth of the sensor (positive down,
 // below the sea surface; the navigator applies the lever arm). sigma = depth_sigma_m, time hint
 // rx_minus_latency (these sensors send no time).

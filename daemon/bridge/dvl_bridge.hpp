@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // DVL velocity reports (drivers/dvl) -> nav::DvlVelocity, in the DVL frame d the navigator
 // calibrates: x forward, y right (starboard), z down for a perfectly mounted DVL.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NMEA 0183 GNSS receiver (drivers/nmea messages) -> nav::GnssPosition / GnssVelocity /
 // GnssHeading, plus the receiver's UTC time sentences for the clock model. One GnssAssembler per
 // GNSS sensor: it keeps the most recent GST, the only state a fix needs from other sentences.

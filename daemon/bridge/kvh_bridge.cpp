@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "daemon/bridge/kvh_bridge.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // KVH 1750/1775 sample (drivers/kvh) -> nav::ImuSample.
 //
 // Time: t and dt_s come from the lead's IMU sample clock (sequence counter and nominal rate

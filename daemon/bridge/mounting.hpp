@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A sensor's configured mounting (SensorOptions::mounting_rpy_rad) as the rotation taking sensor-
 // axis vectors to body FRD: C_b_s = Rz(yaw) Ry(pitch) Rx(roll), the project's ZYX convention
 // (nav/rotation.hpp dcm_from_euler). Roll, pitch, yaw are the angles that turn the body axes

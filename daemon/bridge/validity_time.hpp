@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What a bridge returns: the nav:: measurement, with t_valid still unset, plus a hint of how its
 // time of validity is to be found. The bridges are pure and do not know the UTC <-> monotonic
 // mapping; the sensor channel owns the clock model and turns the hint into m.t_valid with

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # navd's time model: IMU sample clock (counter + rate fitted to receive stamps) and the
 # UTC <-> monotonic mapping (PPS edges labelled by GNSS time). Pure: no clock reads, no I/O.
 add_library(navd_clock STATIC

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // int64 nanosecond arithmetic that reports overflow instead of wrapping (absurd inputs from a
 // broken receiver or a corrupt log must give "no answer", never undefined behaviour).
 #pragma once

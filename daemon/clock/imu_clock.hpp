@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // IMU sample times from the sensor's own clock: its 7-bit sequence counter and nominal rate
 // give the sample index k, and t_k = t_a + (k - k_a) * period is fitted to the receive stamps.
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A short fit of offset = UTC - monotonic against monotonic time over the last few
 // time-of-validity pairs: offset(m) = ref_offset + a + slope * (m - ref_mono). With enough
 // spread the slope (the monotonic clock's rate error against UTC) is fitted by least squares;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pairs PPS edges with the GNSS second they begin. An edge is accepted when its spacing from
 // the previous accepted (or the previous raw) edge is a whole number of seconds within
 // pps_period_tolerance_s; the pairing follows ClockOptions::pps_message_before_edge:

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The UTC <-> CLOCK_MONOTONIC mapping, from PPS edges labelled with GNSS seconds or, without
 // PPS, from GNSS sentence receive times minus ClockOptions::gnss_sentence_latency_s.
 //

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # navd_config: navd.toml -> DaemonConfig (options.hpp) with file:line:column errors, and the
 # resolved configuration printed by --check-config.
 add_library(navd_config STATIC

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Checks across sections that no single table can make: unique names, one device per sensor,
 // one enabled sensor per kind with an IMU among them, outputs on distinct ports.
 #pragma once

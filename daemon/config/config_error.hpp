@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One configuration problem, located in the file, and the list the loader collects them in.
 #pragma once
 #include <string>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navd.toml -> DaemonConfig. Every problem in the file is collected with its file, line, column
 // and key; a configuration is returned only when there is none. The reference file with every
 // key documented is config/navd.toml.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The configuration file's names of the option enums (options.hpp) and back. to_string of
 // SensorKind, Protocol and TransportKind is declared in options.hpp; these are the rest.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Names of the option enums, as written in navd.toml. One table per enum, used both ways.
 #include <array>
 #include <utility>

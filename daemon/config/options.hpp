@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navd's configuration as plain option structs, with defaults, in physical units (radians
 // inside; degrees only in the TOML file, converted by the loader). Filled once from TOML by
 // load_config() (daemon/config/config_loader.hpp), validated, immutable afterwards. Every module

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Writes DaemonConfig back in navd.toml's layout and units; the key names here must match the
 // readers (section_readers.cpp, sensor_reader.cpp), which the round-trip test checks.
 #include "daemon/config/resolved_toml.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Readers of navd.toml's single tables ([imu_spec], [calibration], [alignment], [filter],
 // [uncalibrated_prior], [clock], [control], [recording], [realtime], [start]) and of one [[output]].
 // Each converts the file's units (degrees, deg/h, ug, ...) into the option structs' SI units.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reads one [[sensor]] table: kind, protocol, transport, placement, noise and the kind's own
 // settings, with the rules of which protocol a kind may speak and which transport carries it.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reads one TOML table whose keys are all known: typed getters that check type and range in the
 // file's units, remember which keys were read, and report every other key as unknown, each error
 // with its line and dotted key path. Nothing throws; errors go to an ErrorList.

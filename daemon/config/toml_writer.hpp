@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A small TOML emitter for the resolved configuration: numbers in their shortest exact form
 // (so the text loads back to the same doubles), strings escaped per TOML 1.0.
 #pragma once

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # navd_control: the control/telemetry socket server (Boost.Asio, Unix stream socket, JSON lines
 # of navd_protocol), the peer permission check, and the builders that turn the navigation
 # snapshot and the daemon's health into protocol messages (status, warnings, history).

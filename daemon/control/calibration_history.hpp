@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The calibration's history for clients that connect mid-way (the TUI's plots after a
 // reconnect): the four parameters and the track, sampled every period_s of solution time while
 // a calibration runs, in a ring allocated once (default span 4 h). A new calibration (start,

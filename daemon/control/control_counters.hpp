@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the control server counts (reported in telemetry and the log).
 #pragma once
 #include <cstdint>

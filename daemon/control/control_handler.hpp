@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the control server asks of the rest of navd. Called on the I/O thread only; the server
 // serialises and writes the answers. Commands are asynchronous: the handler forwards them
 // (e.g. to the navigation thread) and calls `done` once, later, on the I/O thread. A `done`

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "daemon/control/control_server.hpp"
 
 #include <sys/stat.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The control/telemetry socket (docs/protocol.md): a Unix stream socket of JSON lines. Accepts
 // up to max_clients connections (one more is told "too many clients" and closed), reads
 // bounded request lines, answers status/history from the handler, forwards commands from

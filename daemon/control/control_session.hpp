@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One control connection: reads request lines (bounded), queues output lines (bounded backlog;
 // reading pauses while the client is behind on replies), closes itself on error. Owned by the
 // ControlServer through shared_ptr; every callback runs on the I/O thread.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Splits a byte stream into '\n'-terminated lines with a bound on the line length, so one
 // client cannot make navd buffer without limit (docs/protocol.md, "Limits").
 #pragma once

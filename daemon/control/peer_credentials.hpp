@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Who is on the other end of a control connection (SO_PEERCRED, unix(7)) and whether they may
 // send commands: root, navd's own uid, or a member of the configured group (primary gid, the
 // supplementary groups the process holds (/proc/<pid>/status "Groups:"), or the groups its

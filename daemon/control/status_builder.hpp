@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NavSnapshot + DaemonHealth -> the protocol's Status (docs/protocol.md): degrees at this edge,
 // the core's state names, warnings in plain words. Pure: called on the I/O thread at the
 // telemetry rate and for "status" requests.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The calibration store's history (daemon/record/calibration_store.hpp) as the health's plain
 // entries for the Status: only the newest few, so the telemetry line stays small at 10 Hz (the
 // full history is in calibration.toml; Status `calibration.store.history` counts it).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Radians inside, degrees at the protocol edge.
 #pragma once
 #include <cmath>

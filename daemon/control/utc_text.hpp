@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // UTC nanoseconds since 1970 as ISO 8601 text ("2024-05-01T12:00:00.000Z").
 #pragma once
 #include <cstdint>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The crew's warnings in plain words, derived from the snapshot and the I/O thread's health
 // (stale or reconnecting sensors, GNSS lost, a DVL the filter keeps rejecting, no time sync,
 // no stored calibration, queue overflows).

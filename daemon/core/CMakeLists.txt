@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The navigation engine and thread, the queues between the threads, the sensor channels.
 add_library(navd_core STATIC
   names.cpp

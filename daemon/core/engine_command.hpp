@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Commands the I/O thread sends the navigation engine, and the engine's replies. Fixed-size
 // values (no heap) so they travel through SpscQueue without allocating.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The I/O thread's view of the system besides the navigation solution: sensors, time sync,
 // outputs, recording, persistence. Filled on the I/O thread; turned into telemetry by
 // daemon/control/status_builder.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Latency of the output path (IMU bytes received -> NMEA handed to the sinks), kept for the
 // last samples in a fixed ring (no allocation per sample) and summarised as p50 / p99 / max.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Names of the daemon's state enums, as they appear in telemetry and logs.
 #include "daemon/core/health.hpp"
 #include "daemon/core/snapshot.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "daemon/core/nav_engine.hpp"
 
 #include <algorithm>

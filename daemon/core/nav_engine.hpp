@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The navigation engine: the Navigator plus what turns a stream of queued inputs into a
 // deterministic sequence of core calls. No threads, no clocks, no I/O: the live navigation
 // thread and the replay run this same object, so a replay of the same bytes reproduces the

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the I/O thread hands the navigation thread: typed measurements already on the one
 // nav::Time base (CLOCK_MONOTONIC ns, scaled by DaemonConfig::time_scale in simulation), each
 // tagged with the sensor it came from (index into DaemonConfig::sensors).

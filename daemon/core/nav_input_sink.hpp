@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Where a sensor channel sends its measurements: the navigation thread's queues live, the
 // engine itself in a replay at full speed.
 #pragma once

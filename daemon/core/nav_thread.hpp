@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The navigation thread: owns the NavEngine, fed by bounded SPSC queues from the I/O thread,
 // publishes a NavSnapshot through a triple buffer and, after every step, the NMEA text that
 // step is due to send (composed here so that it depends on the data only; the I/O thread hands

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NMEA text crossing from the navigation thread, where it is composed after each step, to the
 // I/O thread, which hands it to the output's sink. Fixed size and trivially copyable, so the
 // SPSC queue between the threads never allocates.

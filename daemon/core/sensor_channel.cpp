@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "daemon/core/sensor_channel.hpp"
 
 #include "daemon/core/sensor_decoder.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One sensor's path from bytes to the navigation thread: parser (by protocol) -> clock model
 // -> bridge (drivers:: message -> nav:: measurement) -> queue. The live daemon feeds it the
 // transport's chunks; the replay feeds it the recorded chunks, so both run the same code.

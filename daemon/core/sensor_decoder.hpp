@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The protocol-specific part of a SensorChannel (implementations in sensor_decoders.cpp).
 #pragma once
 #include <memory>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The per-protocol part of a sensor channel: which parser, which bridge, which clock.
 #include <variant>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the navigation thread publishes after each step (read by the I/O thread for the NMEA
 // outputs, telemetry, persistence): the core's Solution and calibration status plus the nav
 // thread's own view of the aiding. Plain data, trivially copyable apart from fixed arrays.

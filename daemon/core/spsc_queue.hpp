@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Bounded single-producer / single-consumer queue: the only way values cross from the I/O thread
 // to the navigation thread and back. Lock-free (two atomic indices, acquire/release), storage
 // allocated once at construction, so steady state never allocates. A full queue refuses the

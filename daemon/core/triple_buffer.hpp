@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Latest-value channel from one writer thread to one reader thread (the navigation thread's
 // published snapshot): three slots, the writer fills its back slot and swaps it with the middle
 // one; the reader swaps the middle one with its front slot when a newer value is there. Neither

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Logging to stderr for journald: <N> priority prefixes (sd-daemon(3)) or a terminal format,
 # levels, rate-limited repeats, and an adapter for the drivers' LogFn.
 add_library(navd_log STATIC

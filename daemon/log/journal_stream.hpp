@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Is stderr connected to the journal? systemd sets JOURNAL_STREAM="<device>:<inode>" for a
 // service whose stderr is a journal stream (systemd.exec(5), "Environment variables set");
 // the variable is inherited, so it counts only if it matches stderr's own st_dev:st_ino.

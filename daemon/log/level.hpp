@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Log levels, numbered as the syslog priorities journald understands (sd-daemon(3):
 // SD_ERR "<3>", SD_WARNING "<4>", SD_INFO "<6>", SD_DEBUG "<7>"). A message is emitted when
 // its priority number is <= the configured level's.

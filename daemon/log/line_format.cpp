@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "daemon/log/line_format.hpp"
 
 #include <fmt/chrono.h>

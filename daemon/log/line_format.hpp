@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // How one log message becomes bytes on stderr.
 // journal: every line starts with "<N>" (sd-daemon(3)); journald strips it, sets PRIORITY=N
 //          and adds its own timestamp, so none is written.

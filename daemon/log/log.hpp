@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navd's logging: stderr only, which journald captures under systemd; no log files of our own
 // (so SIGHUP has no log file to reopen). With the journal (JOURNAL_STREAM names stderr, or
 // forced), each line carries its "<N>" priority prefix (sd-daemon(3)) so `journalctl -p warning`

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One logger: a level filter, a line format and a sink for whole lines. navd has one global
 // instance writing to stderr (log.hpp); tests build their own with a capturing sink and
 // injected clocks.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Rate limiting of repeated log messages: the same key at most once per interval. A device
 // that keeps failing must not flood the journal, yet the count of what was held back is not
 // lost: it is reported with the next emission of that key.

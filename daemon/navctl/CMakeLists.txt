@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # navctl: the command-line client of the control socket (thin: the protocol library only).
 add_library(navctl_lib STATIC
   status_text.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navctl's exit codes, for scripts (also in `navctl --help` and docs/protocol.md).
 #pragma once
 

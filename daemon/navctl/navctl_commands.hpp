@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What each navctl subcommand does, given a parsed command line. Each returns an exit code
 // (exit_codes.hpp) and prints results on stdout, reasons on stderr.
 #pragma once

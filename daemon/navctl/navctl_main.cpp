@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navctl: the command-line client of navd's control socket (docs/protocol.md).
 #include <cstdlib>
 #include <iostream>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navctl's human-readable views of a Status: the multi-line summary of `navctl status` and the
 // one-line form of `navctl watch`.
 #pragma once

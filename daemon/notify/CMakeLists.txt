@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # sd_notify wrapper (READY, STATUS, WATCHDOG, STOPPING, RELOADING) and the watchdog policy:
 # WATCHDOG=1 only while the navigation thread's heartbeat advances.
 add_library(navd_notify STATIC

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The navigation thread's sign of life: a counter it bumps once per loop iteration, read by
 // the I/O thread's watchdog timer. Lock-free, so the real-time thread never waits for it.
 #pragma once

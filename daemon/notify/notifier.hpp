@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The service manager's notification protocol (sd_notify(3)): navd runs as Type=notify,
 // says READY=1 once the configuration is loaded and the sensors are opened, keeps a one-line
 // STATUS= with its phase, and pings WATCHDOG=1 while the navigation thread is alive.

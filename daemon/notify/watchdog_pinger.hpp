@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The rule for WATCHDOG=1 (docs/protocols.md, "systemd"): ping only if the navigation thread
 // is alive, i.e. its heartbeat advanced since the last ping. A stuck navigation thread stops
 // the pings and systemd restarts navd after WatchdogSec (Restart=on-failure).

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # navd_compose: the NMEA 0183 composer (reference point, honest quality, per-sentence rates),
 # pure, run after every navigation step by the navigation thread and by the replay.
 add_library(navd_compose STATIC

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Turns the navigation snapshot into the NMEA 0183 sentences due now (protocols.md, "NMEA 0183
 // output"; issue 7 section 5). Pure: no I/O, no clock of its own, no allocation per sentence
 // once the batch's string has its capacity.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "daemon/output/nmea_output.hpp"
 
 #include "daemon/output/serial_sink.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One configured NMEA output on the I/O thread: the sink the sentences composed after each
 // navigation step (step_outputs.hpp) are handed to, and the output's health. Destroy it
 // before its io_context (the sink's sockets belong to that context).

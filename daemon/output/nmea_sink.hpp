@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Where composed NMEA sentences go: a UDP destination, a TCP server's clients, a serial port.
 // Used on the I/O thread only; nothing throws at run time (errors are counted and logged).
 // Implementations are created with std::make_shared: their Asio handlers keep them alive until

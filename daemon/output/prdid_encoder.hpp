@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // $PRDID attitude sentence (Teledyne RDI proprietary; read by survey packages and sent by
 // PHINS/POS MV-class INS): $PRDID,PPP.PP,RRR.RR,HHH.HH*hh<CR><LF>
 // Layout and ranges as documented in the Applanix POS MV V5 Installation and Operation Guide,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The navigation solution moved from the IMU to the configured output reference point (the
 // vessel's reference point, a sonar head), as PHINS-class INS offer: position, velocity and
 // their sigma all refer to that point. Pure.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NMEA to a serial port (8N1, no flow control), written with async_write. An open or write
 // error (a USB adapter unplugged) closes the port and reopens it by path with exponential
 // back-off (drivers/transport/serial_port_opener.hpp, shared with the serial input); output produced while it is closed is dropped and

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The NMEA sentences of every configured output, composed after every navigation step from
 // that step's snapshot. The navigation thread (live) and the replay both run this after each
 // IMU sample with the sample's own UTC and receive stamp, so a replay of a recording writes

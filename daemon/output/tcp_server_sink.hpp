@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NMEA over TCP: a listening socket (conventionally port 10110) that many clients connect to;
 // each receives every sentence from the moment it connected.
 // A client never holds up the others or the loop: each has its own queue written with

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "daemon/output/udp_sink.hpp"
 
 #include <boost/asio/ip/address.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NMEA over UDP: one datagram per sentence (what chart plotters and gpsd's udp:// source read)
 // to a unicast or broadcast destination. Sends are synchronous on a non-blocking socket: a
 // full socket buffer or an unreachable host drops that sentence and counts an error, never

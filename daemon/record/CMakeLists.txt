@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Raw-data recorder and log reader (.navlog), and the calibration store (calibration.toml).
 add_library(navd_record STATIC
   log_format.cpp

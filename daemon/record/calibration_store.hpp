@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The stored DVL calibration and its history: <state_directory>/calibration.toml, human
 // readable (degrees in the file, radians inside). Saved atomically (temp file in the same
 // directory, fsync, rename over the old file, fsync of the directory), so a kill -9 or a power

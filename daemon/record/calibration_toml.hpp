@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // calibration.toml text <-> StoredCalibration (layout in calibration_store.hpp). Degrees and
 // ISO 8601 UTC in the text, radians and ns inside. Parsing checks every field: type, presence,
 // finiteness and the StoreLimits; the first problem is reported with its key and line.

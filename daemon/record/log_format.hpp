@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navd's raw-data log (.navlog): every byte every sensor sent, with its monotonic receive stamp
 // and source id, and every PPS edge, so that a sea trial can be replayed through the very same
 // parsers, clock model and navigation code.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Names of navd's log files: navd-YYYYMMDDTHHMMSSZ-NNN.navlog when UTC is known, otherwise
 // navd-mono-SSSSSSSSSS-NNN.navlog (CLOCK_MONOTONIC seconds). NNN counts the files of one
 // recording. Only files named like this are ever deleted by the disk bound.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reads navd logs (.navlog, see log_format.hpp) record by record, across the files of a
 // rotated recording in name order. Damage (a truncated record, a bad CRC, a bad header, an
 // implausible length) ends the reading of that file: everything before it is yielded, the place

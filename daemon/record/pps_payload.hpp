@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A drivers:: PPS edge as the log stores it (the clock named explicitly, never mixed).
 #pragma once
 #include "daemon/record/log_format.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The raw-data recorder: writes every sensor chunk and PPS edge into navd logs (log_format.hpp)
 // under one directory, rotating at max_file_bytes (each file begins with a full header) and
 // keeping navd's own log files in that directory within max_total_bytes by deleting the oldest.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # drivers_common: the shared framer vocabulary (see README.md).
 find_package(Boost 1.74 REQUIRED)
 add_library(drivers_common STATIC reject_counters.cpp mono_clock.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Degree <-> radian factors for the drivers' edges (sensor units, NMEA):
 // radians inside navd, degrees only where a protocol speaks them.
 #pragma once

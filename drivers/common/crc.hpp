@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The CRCs of navd's binary and serial protocols, as Boost.CRC presets
 // (boost::crc_optimal: width, poly, init, xorout, refin, refout, the
 // parameters of the "Catalogue of parametrised CRC algorithms",

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // FrameBuffer<Capacity>: fixed-capacity byte buffer for binary framers
 // (e.g. KVH 1750): append what fits from a chunk, inspect view(), and
 // discard() a prefix once a frame was taken or garbage skipped. No allocation;

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // FrameResult: what one step of a framer over a byte span returns.
 // See drivers/common/README.md for the framer contract.
 #pragma once

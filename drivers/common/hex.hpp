@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // hex_value(): one hexadecimal digit (either case) -> 0..15, else -1.
 // Used by the NMEA and Water Linked serial checksum fields.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LineAccumulator<Capacity>: a fixed-capacity framer for text-line protocols
 // (NMEA 0183, Water Linked JSON/wrz, RDI PD6, Valeport).
 //

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The parser shell shared by navd's protocol parsers.
 //
 // feed_chunk(): the feed() loop of every parser -- step() over a whole RxChunk

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "drivers/common/mono_clock.hpp"
 
 #include <ctime>

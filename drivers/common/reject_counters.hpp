@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // RejectCounters: per-reason counters of what a framer/parser rejected,
 // plus a count of good messages. Plain data, no allocation, no locking
 // (owned by the one thread that runs the parser).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // RxChunk: a span of received bytes and the monotonic time it arrived.
 // The transport stamps each completed read once with CLOCK_MONOTONIC
 // (architecture.md: "Stamp at the I/O edge, once per completion"); every

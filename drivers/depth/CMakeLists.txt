@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # drivers_depth: pressure -> depth, Valeport $PRVAT (+ NMEA DBT/DPT on the same port).
 find_package(fmt REQUIRED)
 add_library(drivers_depth STATIC pressure_depth.cpp prvat.cpp keller.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Keller pressure transmitters (Series 30 digital, RS-485 "KELLER bus"),
 // function 73: read one channel as an IEEE-754 float.
 // Source: KELLER "Communication protocol KELLER bus" (S30/S40 series),

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "drivers/depth/pressure_depth.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pressure -> depth from configured water density and atmospheric pressure.
 //
 // Hydrostatic equation with constant density (e.g. Fofonoff & Millard,

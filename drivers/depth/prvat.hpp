@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Valeport altimeter/pressure sentence $PRVAT and depth sounder DBT/DPT on
 // one NMEA 0183 stream (drivers/nmea splitter and checksum).
 // Format (protocols.md; Valeport VA500-style output):

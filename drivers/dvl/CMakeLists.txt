@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # drivers_dvl: Water Linked DVL-A50/A125 (TCP JSON + serial wrz) and RDI PD6.
 find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Teledyne RDI PD6 ASCII output (also emitted by Water Linked DVLs).
 // Source: Teledyne RD Instruments Pathfinder DVL guide (2018), "PD6 output
 // data format" tables; Water Linked "PD formats" page (example output).

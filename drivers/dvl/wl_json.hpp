@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Water Linked DVL-A50/A125 TCP JSON protocol (json_v3.1 / json_v3.2).
 // Source: Water Linked "DVL A50/A125 TCP JSON API" documentation (TCP server
 // on port 16171; one JSON object per line, newline-delimited).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Typed messages of the Water Linked DVL-A50/A125 (TCP JSON and serial).
 // Frame: the DVL body frame, or the vehicle frame when a mounting rotation
 // offset is configured: x forward, y right, z down (Water Linked "axes"

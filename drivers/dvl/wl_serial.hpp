@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Water Linked DVL-A50/A125 serial protocol (serial protocol 2.6.x/2.7.x).
 // Source: Water Linked "DVL A50/A125 serial protocol" documentation.
 // 115200 8N1. Packets start with 'w', then direction ('r' from the DVL, 'c'

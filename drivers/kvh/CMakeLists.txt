@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # KVH 1750/1775 binary IMU protocol: framer, parser, encoder (pure; no I/O).
 add_library(drivers_kvh STATIC
   kvh_wire.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Big-endian load/store helpers (KVH sends everything big-endian).
 // memcpy + bit_cast: no alignment or aliasing assumptions about the buffer.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "drivers/kvh/kvh_convert.hpp"
 
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // KVH raw frame -> SI increments, with per-axis validity and plausibility checks.
 // Units and delta/rate come from KvhConfig (unconfirmed defaults, see kvh_types.hpp).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // KVH 1750/1775 encoder (typed message -> wire bytes), for tests and the simulator.
 // Produces exactly the layout kvh_types.hpp documents, CRC-32/MPEG-2 appended.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // KVH 1750/1775 framer (drivers/common framer contract: FrameResult per step).
 // kvh_frame_at() is the pure core: it looks at one candidate at the start of a
 // span, never reads past it, never allocates. Resync rule: a bad candidate is

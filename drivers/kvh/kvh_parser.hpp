@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Streaming KVH parser: chunks in (any boundaries), samples and BIT messages
 // out, with the interface of every drivers parser (drivers/common/README.md):
 // step() / feed() / finish() / message() / counters().

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // 7-bit KVH sequence counter (0..127, wraps): counts samples lost between
 // delivered frames. A gap of 128 or more aliases; the clock model must use
 // time stamps, not this count alone, to integrate across long outages.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // KVH 1750/1775 binary output: message types and configuration.
 // Source: KVH 1775 IMU ICD 56-0298 Rev B, tables 5-7..5-9 (see shared docs/protocols.md).
 // Wire layout (all big-endian, IEEE-754 float32):

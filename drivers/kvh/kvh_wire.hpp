@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // KVH 1750/1775 wire layout: header bytes and field decoding of one whole frame
 // (KVH ICD 56-0298 Rev B, tables 5-7..5-9). No framing or validation here.
 #pragma once

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # drivers_nmea: NMEA 0183 splitter/checksum, GNSS + depth decoders, encoder.
 add_library(drivers_nmea STATIC
   sentence.cpp fields.cpp field_counters.cpp field_reader.cpp decode.cpp decode_helpers.cpp decode_gnss.cpp decode_depth.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Decoders from a split NMEA sentence to a typed message. Pure functions: no
 // allocation, no state beyond the FieldCounters they count into.
 //

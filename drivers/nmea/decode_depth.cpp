@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Depth sounder sentences DBT and DPT (NMEA 0183 v4.11; usual talkers SD, YX,
 // but any talker is accepted). DBT repeats one depth in feet, metres and
 // fathoms: the metres field is used when present, else feet, else fathoms.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // GNSS sentence decoders: GGA, RMC, GST, ZDA, VTG, HDT (any talker), and
 // the $PASHR attitude sentence (layout and signs: see Pashr in messages.hpp).
 // Field layouts: NMEA 0183 v4.11 (summarised in shared/docs/protocols.md).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NMEA 0183 output encoder (navd -> other equipment, and the simulator).
 // Sentences: GGA, RMC, VTG, HDT, ZDA, GST and $PASHR, from the same typed
 // structs the parser produces. The talker comes from each message's `talker`

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // FieldCounters: how often each optional field of a decoded NMEA sentence was
 // thrown away, and why. A sentence whose checksum is right is decoded even
 // when one of its optional fields is malformed or out of range (gpsd's policy

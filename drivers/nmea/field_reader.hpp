@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // FieldReader: reads the optional fields of one split sentence, one by one.
 // A field that is empty is absent; a field that is malformed or out of range
 // is absent too, and counted in FieldCounters under its Field and the reason.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Exact text-to-number conversions for NMEA fields (no locale, no allocation,
 // no strtod). Every function returns false on malformed text; an empty field
 // is reported separately by the caller (absent value, not an error).

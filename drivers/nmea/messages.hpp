@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Typed NMEA 0183 messages (input side; the encoder takes the same structs).
 // Units in names; angles in degrees as in NMEA; latitude north-positive,
 // longitude east-positive; an empty NMEA field is an empty std::optional.

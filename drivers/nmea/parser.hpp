@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NmeaParser: bytes -> checked sentences -> typed messages, for one stream.
 //
 // Framing: LineAccumulator with start characters "$!" and restart-on-start,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NMEA 0183 sentence splitter and checksum check, shared by the GNSS input
 // parser, the depth sensors ($PRVAT, DBT/DPT), and the output encoder.
 //

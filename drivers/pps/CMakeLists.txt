@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # PPS edge sources: libgpiod 1.6 GPIO line, kernel PPS (/dev/ppsN), test double;
 # Asio glue (PulseReader). The libgpiod path is always built and linked.
 find_package(PkgConfig REQUIRED)

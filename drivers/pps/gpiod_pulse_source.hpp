@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // PPS on a GPIO line via libgpiod 1.6 (Debian 12): rising-edge events on a
 // configured chip/line. C API: gpiod_chip_open_by_name (or gpiod_chip_open for
 // a path), gpiod_chip_get_line, gpiod_line_request_rising_edge_events,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "drivers/pps/kernel_pps_source.hpp"
 
 #include <fcntl.h>

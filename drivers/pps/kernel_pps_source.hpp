@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Kernel PPS (/dev/ppsN, RFC 2783 semantics) through the raw PPS_GETCAP /
 // PPS_SETPARAMS / PPS_FETCH ioctls of <linux/pps.h> (what pps-tools'
 // time_pps_* wrappers call). Stamps are CLOCK_REALTIME. A PPS device is not

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "drivers/pps/pulse_reader.hpp"
 
 #include <boost/asio/error.hpp>

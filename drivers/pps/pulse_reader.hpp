@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Asio glue for a PulseSource: waits for its fd with
 // posix::stream_descriptor::async_wait(wait_read), drains every pending edge,
 // drops duplicates (sequence not newer than the last one) and hands new edges

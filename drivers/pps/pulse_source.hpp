@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Pulse-per-second edge sources behind one small interface: a readable fd
 // plus a non-blocking read() -> {time, clock, sequence}. The clock is always
 // explicit: libgpiod edge stamps are CLOCK_MONOTONIC (kernel >= 5.7), kernel

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "drivers/pps/test_pulse_source.hpp"
 
 #include <fcntl.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test double for PulseSource: edges injected through a pipe, so the fd
 // really becomes readable and the Asio path is the same as with hardware.
 #pragma once

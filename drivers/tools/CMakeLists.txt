@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # navdecode: one adapter file per protocol (decode_*.cpp), listed in
 # decoders.cpp's all_decoders().
 find_package(nlohmann_json 3 REQUIRED)

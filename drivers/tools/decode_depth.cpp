@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navdecode adapter: --protocol depth-prvat (Valeport $PRVAT + NMEA DBT/DPT),
 // depth computed with the default DepthConfig (1025 kg/m^3, 101325 Pa,
 // absolute pressure).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navdecode adapters: --protocol wl-dvl (Water Linked TCP JSON),
 // wl-dvl-serial (Water Linked serial wrz) and pd6 (Teledyne RDI PD6).
 #include "drivers/dvl/pd6.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navdecode adapter: --protocol depth-keller (Keller bus function 73 replies,
 // channel P1 assumed, depth with the default DepthConfig).
 #include "drivers/depth/keller.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navdecode adapter: --protocol kvh1750 --format A|B|C (KVH 1750/1775 binary,
 // drivers/kvh). Increments are converted with KvhConfig's *unconfirmed*
 // default units (delta angle in rad, accel in g, 1000 Hz) unless --rate-hz /

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navdecode adapter: --protocol nmea (NMEA 0183, drivers/nmea).
 #include "drivers/nmea/parser.hpp"
 #include "drivers/tools/decoders.hpp"

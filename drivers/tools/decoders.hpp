@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navdecode's protocol decoders. Each protocol adapter is one file,
 // drivers/tools/decode_<proto>.cpp, defining the factory declared here;
 // all_decoders() lists every one of them (decoders.cpp), and the tools

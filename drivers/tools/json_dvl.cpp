@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "drivers/tools/json_dvl.hpp"
 
 namespace drivers::tools {

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // DVL typed messages -> navdecode JSON. Velocity reports are {"type":"dvl",
 // "velocity_mps":[3], "valid":bool, ...} for every DVL protocol.
 #pragma once

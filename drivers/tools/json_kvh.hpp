@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // KVH typed messages -> navdecode JSON. Samples are {"type":"imu", "seq",
 // "status", "gyro":[3], "accel":[3], ...}: gyro/accel are the SI increments per
 // sample (rad, m/s), "gyro_raw"/"accel_raw" the values on the wire. BIT

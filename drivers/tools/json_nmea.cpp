@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "drivers/tools/json_nmea.hpp"
 
 #include <fmt/format.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NMEA typed messages -> navdecode JSON (keys are a contract, see decoders.hpp).
 #pragma once
 

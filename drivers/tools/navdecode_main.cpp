@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navdecode: reads a byte stream of one sensor protocol (a file or stdin) and
 // prints one JSON object per decoded message, then {"stats": {...}}.
 // Exit status: 0 for any input however broken (garbage is data, not an

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Boost.Asio byte transports: serial port, TCP client, UDP receiver.
 find_package(Boost 1.74 REQUIRED)
 find_package(Threads REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Reconnect back-off state: initial, doubling up to max, reset after success; and the timed
 // wait before a reconnect that every transport and the serial output share.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Rate-limited logging for I/O errors: a device that keeps failing must not
 // flood the journal. The same message text is emitted at most once per
 // interval; the number of suppressed repeats is appended when it next appears.

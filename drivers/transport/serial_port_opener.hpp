@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Opening a serial port by path and reopening it after a failure, shared by the serial input
 // transport and the NMEA serial output: 8N1, no flow control, raw (Asio puts the tty in raw mode
 // on open); after a failure the port is closed and opened again with exponential back-off, so a

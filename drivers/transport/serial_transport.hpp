@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Serial port reader (8N1, no flow control) that survives the device going
 // away: on open failure or read error (a USB adapter unplugged gives EIO/EOF)
 // the port is closed and reopened by path with exponential back-off

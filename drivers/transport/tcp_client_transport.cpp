@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 #include "drivers/transport/tcp_client_transport.hpp"
 
 #include <boost/asio/connect.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // TCP client reader (e.g. Water Linked DVL on port 16171): resolves, connects
 // (with a connect timeout), reads; on any error or EOF it closes and
 // reconnects with exponential back-off. send() queues bytes for the peer

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Byte transports (serial, TCP client, UDP receiver) on Boost.Asio.
 // A transport only moves bytes: each completed read is stamped once with
 // CLOCK_MONOTONIC (architecture.md, "stamp at the I/O edge") and handed to the

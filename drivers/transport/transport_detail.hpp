@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the serial, TCP and UDP transports share (internal to
 // drivers/transport; included by their .cpp files only).
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // UDP receiver: binds a local address/port and delivers each datagram as one
 // chunk. A failed bind is retried with back-off; receive errors (e.g. an ICMP
 // port-unreachable reported on the socket) are logged and the receive re-armed.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # sim_emulate: `navsim emulate`, the simulated vehicle on real transports (ptys, TCP, UDP).
 add_library(sim_emulate STATIC
   emulate_options.cpp

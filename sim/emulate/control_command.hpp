@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // One line of the emulator's control FIFO (control_fifo.hpp) parsed into a fault to inject.
 //   garbage imu|gnss|depth N   N bytes of binary noise into that serial stream
 //   garbage dvl N              N lines of broken JSON to every DVL TCP client

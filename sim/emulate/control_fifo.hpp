@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // DIR/control: a named pipe through which a test (or a person) injects faults into the running
 // emulator, one command a line, e.g. `echo "garbage imu 500" > DIR/control`:
 //   garbage imu|gnss|depth N   N bytes of binary noise into that serial stream, between messages

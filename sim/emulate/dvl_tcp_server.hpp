@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The emulated Water Linked DVL's TCP server (the A50 serves its JSON reports on port 16171,
 // Water Linked "DVL A50/A125 TCP JSON API"): listens on 127.0.0.1, sends every report line to
 // every connected client. Non-blocking throughout: a client that falls more than

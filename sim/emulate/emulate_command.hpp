@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Registers `navsim emulate` (emulator.hpp) on navsim's command line.
 #pragma once
 #include <CLI/CLI.hpp>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Options of `navsim emulate` (docs in sim/README.md): the scenario flags of `navsim run` plus the
 // emulator's own. Every time below is simulated time; --speed N divides the wall-clock time of
 // each by N.

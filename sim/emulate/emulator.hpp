@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `navsim emulate`: the simulated vehicle played in real time (or --speed N times faster) on
 // real transports.
 //   1. builds the scenario, the truth (moored_truth.hpp) and every sensor stream

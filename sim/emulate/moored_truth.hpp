@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The emulated vehicle's truth: the scenario's trajectory with a moored part before it and a
 // rest after it. Trajectory segments of kind "hold" (speed 0, no turn) are prepended and
 // appended, so the truth model (sim/truth.hpp) adds the same seeded wave roll, pitch and heave

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // DIR/navd.toml for the emulated vehicle: a complete navd configuration in the format of
 // config/navd.toml (daemon/config/ reads it) with these sensors, so `navd --config DIR/navd.toml`
 // just runs:

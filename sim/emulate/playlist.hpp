@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the emulator sends and when: every message of every sensor with its time of
 // transmission in simulated time (ns since the start of the emulation), in send order.
 //   IMU    time of validity (end of the sample interval) + latencies.imu_s

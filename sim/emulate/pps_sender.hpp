@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The simulated PPS line. Real GPIO does not exist in simulation, so the emulator sends one UDP
 // datagram to 127.0.0.1:PORT at each simulated UTC second boundary, at the CLOCK_MONOTONIC
 // instant of that boundary; navd (sensor kind "pps", protocol "sim-pps", transport udp on that

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // An emulated serial sensor: a pseudo-terminal (openpty(3)) whose slave is the "serial port"
 // navd opens; LINK is a symbolic link to the slave's /dev/pts/N path.
 // - The slave is put in raw mode (cfmakeraw: no CR/LF translation, no echo) and the emulator

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The emulation's truth, for whoever judges navd against it:
 //   DIR/truth.csv   the `navsim export` truth columns (sim/export_csv.hpp):
 //                   t_s,lat_deg,lon_deg,h_m,vn_mps,ve_mps,vd_mps,roll_deg,pitch_deg,yaw_deg,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A private temporary directory for a test, removed with everything in it when the test ends, so
 // tests that write files can run in parallel.
 #pragma once

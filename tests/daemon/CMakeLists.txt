@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Tests of the daemon (label daemon) and of the whole system on real transports (label e2e).
 # Each part registers its tests in its own file, listed here.
 find_package(nlohmann_json 3 REQUIRED)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Message-to-measurement mappings (daemon/bridge): hand-computed unit cases per protocol, and the
 # round trip through `navsim export --wire` (drivers' parsers + bridges == the simulated CSVs).
 add_executable(daemon_bridge_test

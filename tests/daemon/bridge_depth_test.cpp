@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Depth sensors -> nav::Depth (daemon/bridge/depth_bridge.hpp).
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // DVL reports -> nav::DvlVelocity (daemon/bridge/dvl_bridge.hpp): Water Linked validity,
 // covariance, mounting rotation and time hints; PD6 axis mapping and signs. Hand-computed.
 #include <gtest/gtest.h>

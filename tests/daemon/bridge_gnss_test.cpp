@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NMEA GNSS -> nav:: measurements (daemon/bridge/gnss_bridge.hpp): geoid, GST sigma selection,
 // velocity from speed + course, heading, UTC time sentences, refusals. Values hand-computed.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // KVH sample -> nav::ImuSample (daemon/bridge/kvh_bridge.hpp): case-to-body rotation, no gap hold,
 // refusals. Values hand-computed.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Time hints (daemon/bridge/validity_time.hpp): the rx-based estimate, the UTC mapping, and the
 // agreement check of an untrusted sensor clock.
 #include <gtest/gtest.h>

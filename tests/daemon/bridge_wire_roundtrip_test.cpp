@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The proof of the mappings: `navsim export --wire` writes the sensor streams both as CSV (the
 // simulated nav:: measurements) and as the sensors' wire bytes (the drivers' encoders). Here the
 // wire bytes go through the drivers' parsers and the bridges, and must come back as the CSV

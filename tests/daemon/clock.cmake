@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The time model (daemon/clock): IMU sample clock and UTC mapping, on simulated stamps.
 add_executable(daemon_clock_test
   "${CMAKE_CURRENT_LIST_DIR}/clock_imu_test.cpp"

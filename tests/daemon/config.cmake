@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # navd_config: loading navd.toml, its errors, the resolved configuration.
 find_package(tomlplusplus REQUIRED)
 add_executable(daemon_config_test ${CMAKE_CURRENT_LIST_DIR}/config_test.cpp)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navd_config: the reference file, the resolved configuration's round trip, and one test per
 // class of error, each checking that the message names the right line and key.
 #include <gtest/gtest.h>

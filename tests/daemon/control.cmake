@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The control socket: protocol messages, the server, the status builders, navctl end to end.
 add_executable(daemon_protocol_test ${CMAKE_CURRENT_LIST_DIR}/protocol_test.cpp)
 target_link_libraries(daemon_protocol_test PRIVATE navd_control GTest::gtest_main navd_warnings)

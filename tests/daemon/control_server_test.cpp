@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The control socket server against a fake handler, over a real Unix socket in a private
 // directory: every command, bad input, limits, a connect flood (no leaked fd) and a slow
 // subscriber that is dropped while another keeps receiving.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Snapshot + health -> Status (units, names, warnings) and the calibration history.
 #include <cmath>
 

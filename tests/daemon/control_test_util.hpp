@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared by the control tests: a full Status with every field set, a fake ControlHandler that
 // records what it is asked, and a ControlServer running on its own io thread in a private
 // temporary directory.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # The navigation engine, queues and thread (daemon/core).
 add_executable(daemon_core_test
   "${CMAKE_CURRENT_LIST_DIR}/core_engine_test.cpp"

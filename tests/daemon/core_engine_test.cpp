@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NavEngine: alignment from the first GNSS fix, navigation against the simulator's truth, and
 // the determinism the replay relies on (the same inputs in any thread interleaving the I/O
 // thread can produce give bit-identical solutions).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // SpscQueue and TripleBuffer: ordering, bounds, and two threads hammering them.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # navd end to end: the replay of a recording built from the simulator's wire bytes (label daemon),
 # and the whole system on real transports (label e2e).
 add_executable(daemon_replay_test "${CMAKE_CURRENT_LIST_DIR}/replay_test.cpp")

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navd aligns itself on the emulated vehicle, as on a real one: moored in waves
 // (gyrocompassing, the emulator's default 300 s at the mooring) and in motion from GNSS
 // (--moored-s 0). Asserted: it reaches mode navigating, and its heading error against the truth

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # e2e tests of the calibration through the daemon and of navd's crash safety (label e2e):
 # emulator + navd + navctl as separate processes; the stored calibration is read with navd's
 # own loader (navd_record).

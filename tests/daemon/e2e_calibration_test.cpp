@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The DVL calibration through the daemon, as the pilot does it: the emulator plays TRAJ03 (the
 // figure-eight) with the sea-trial mounting, navd aligns moored in waves, `navctl calibration
 // start`, status polled until the calibration manager says converged, `navctl calibration

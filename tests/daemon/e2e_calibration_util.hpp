@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers of the e2e calibration and crash tests, on top of System (e2e_system.hpp): the
 // sea-trial mounting the emulator plays, navctl commands with their JSON result, the stored
 // calibration as navd's own loader reads it, the truth (DIR/truth.json) and a raw control

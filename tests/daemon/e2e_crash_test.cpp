@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // kill -9 of the whole navd process while it calibrates and while it accepts a calibration, on
 // the emulated vehicle: after each kill navd is restarted on the same navd.toml, and the stored
 // calibration must be exactly the old one (the file byte for byte) or exactly the new one (it

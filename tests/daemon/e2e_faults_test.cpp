@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Faults on the emulated vehicle's transports, injected through the emulator's DIR/control
 // (sim/emulate/control_command.hpp), and what navd must do (issue 8, section 3):
 //   - the IMU pty hangs up for 2 s and comes back: navd reports the gap (time sync imu_gaps and

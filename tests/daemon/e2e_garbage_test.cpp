@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Garbage into every sensor stream of the emulated vehicle while navd navigates (the emulator's
 // control FIFO, sim/emulate/control_fifo.hpp): binary noise into the IMU, GNSS and depth serial
 // streams and broken JSON lines into the DVL socket. Asserted: each sensor counts rejects

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // GNSS lost for 120 s on the emulated vehicle (the scenario flag --gnss-outage, in motion):
 // navd dead-reckons on the DVL and says so in its NMEA (GGA quality 6, RMC mode E, NMEA 0183
 // 4.11), its horizontal sigma grows during the outage, and once GNSS returns it is back to

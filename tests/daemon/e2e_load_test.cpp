@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Load on navd's servers (issue 8, section 3): 50 clients on the NMEA TCP server and 20 on the
 // control socket for 60 s of wall time at speed 1 (real time), some of them never reading,
 // written here as plain sockets in one poll loop (70 processes would load the machine more than

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navd's NMEA TCP output read by real clients on the emulated vehicle (in-motion alignment to a
 // 1 deg heading sigma, kQuickAlignmentHeadingSigmaDeg, so the solution is navigating soon): every
 // sentence of a capture is framed, checksummed and at most 82 bytes (NMEA 0183 4.11 section

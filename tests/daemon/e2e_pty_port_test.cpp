@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The emulator's serial port (sim/emulate/pty_port.hpp) behaves like a buffered serial driver:
 // a reader that pauses 500 ms loses nothing (bytes wait in the port's queue and follow in
 // order), bytes written while nobody has the port open are discarded (counted) instead of

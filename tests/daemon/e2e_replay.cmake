@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Record during an emulated run and replay it: the same calibration and NMEA (label e2e).
 add_executable(daemon_e2e_replay_test "${CMAKE_CURRENT_LIST_DIR}/e2e_replay_test.cpp")
 target_link_libraries(daemon_e2e_replay_test PRIVATE nlohmann_json::nlohmann_json GTest::gtest_main navd_warnings)

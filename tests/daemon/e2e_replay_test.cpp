@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Record a live emulated calibration, replay the recording at full speed, and get what the live
 // run produced from the same bytes: the accepted calibration to the last digit and the NMEA
 // stream byte for byte (a live capture, which starts when the client connected, is one

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navd's process life on the emulated vehicle: SIGTERM stops it cleanly (exit 0) and promptly;
 // SIGHUP reopens the outputs (a new NMEA TCP client is served) and leaves the navigation as it
 // was; a broken configuration is refused with exit 78 (EX_CONFIG) and a message naming the line.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The whole system for the e2e tests: `navsim emulate` (the simulated vehicle on ptys, a TCP
 // DVL and a UDP PPS) and navd on the navd.toml it writes, in a private run directory, on free
 // ports; both are killed (process groups) and the directory removed when the object dies, also

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Line formats and levels: the journal's "<N>" priority prefixes (sd-daemon(3)) and the
 // terminal format.
 #include <gtest/gtest.h>

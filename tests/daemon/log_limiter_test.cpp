@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Rate limiting of repeats, on an injected clock.
 #include <gtest/gtest.h>
 

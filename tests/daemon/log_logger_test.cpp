@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The logger: level filter, formats, rate-limited repeats (fake clocks), the drivers' LogFn
 // adapter, and the global stderr logger.
 #include <gtest/gtest.h>

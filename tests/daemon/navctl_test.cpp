@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navctl end to end against a ControlServer with a fake handler: exit codes 0/1/2/3/4,
 // `status --json` prints one parseable object with the contract keys, and the permission check
 // with a second uid (a forked child that drops to nobody and runs navctl).

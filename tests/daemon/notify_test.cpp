@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // sd_notify without systemd: a Unix datagram socket in a private temp dir plays the service
 // manager (NOTIFY_SOCKET points at it) and the test reads what navd would have told systemd.
 #include <gtest/gtest.h>

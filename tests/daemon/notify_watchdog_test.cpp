@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The watchdog rule: WATCHDOG=1 only while the navigation thread's heartbeat advances.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # NMEA output: composer rules, gpsd's gpsdecode on our stream, UDP/TCP/serial sinks.
 add_executable(daemon_output_composer_test "${CMAKE_CURRENT_LIST_DIR}/output_composer_test.cpp")
 target_link_libraries(daemon_output_composer_test PRIVATE navd_output drivers_nmea GTest::gtest_main navd_warnings)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NmeaComposer: quality and mode per navigation state, no time-tagged sentence without UTC,
 // rates and phase alignment, the reference-point lever arm by hand, and every sentence
 // <= 82 bytes with a valid checksum that the drivers' own decoder reads back.

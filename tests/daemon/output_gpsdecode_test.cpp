@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navd's composed NMEA stream read by a real client: gpsd's `gpsdecode` (gpsd-clients).
 // A vehicle moving north-east at 1.5 m/s for 8 s (GNSS in use, then dead reckoning) goes
 // through NmeaComposer at 100 Hz with real UTC dates; gpsdecode must decode GGA/RMC/GST/ZDA

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NMEA sinks on real sockets: UDP received on a loopback socket; the TCP server feeding five
 // clients the same bytes, dropping a client that never reads once its backlog is full while
 // the others keep receiving, enforcing max_clients, and leaking no descriptor; the serial sink

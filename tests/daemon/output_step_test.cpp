@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The NMEA composed per navigation step and its passage between the threads: chunks never split
 // a sentence, lose no byte, and carry the refusals; StepOutputs composes each output on its own.
 #include <gtest/gtest.h>

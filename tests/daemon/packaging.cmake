@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # systemd notify, logging, and the installed package.
 
 add_executable(daemon_notify_test ${CMAKE_CURRENT_LIST_DIR}/notify_test.cpp ${CMAKE_CURRENT_LIST_DIR}/notify_watchdog_test.cpp)

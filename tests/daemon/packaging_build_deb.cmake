@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # CTest script: build the .deb with CPack from a built tree (cmake -P).
 #   -DCPACK=<cpack> -DCPACK_CONFIG=<build>/CPackConfig.cmake -DPACKAGE_DIR=<build>/package
 foreach(v CPACK CPACK_CONFIG PACKAGE_DIR)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # CTest script: check the contents, control fields and maintainer scripts of the built .deb.
 #   -DPACKAGE_DIR=<build>/package
 if(NOT DEFINED PACKAGE_DIR)

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # CTest script: the sysusers.d and tmpfiles.d snippets, applied to a scratch root, create
 # user navd (in dialout and navd-gpio) and /var/lib/navd 0750 navd:navd.
 #   -DSYSTEMD_DIR=<src>/systemd -DWORK_DIR=<scratch root>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # CTest script: `systemd-analyze verify` on navd.service must print nothing, and the offline
 # security exposure must stay at or below 2.0 (docs/daemon.md). The unit names
 # /usr/bin/navd, which need not be installed on the build machine: verify a copy whose

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test helpers for tests that start programs: private temporary directories, child processes
 // (own process group, always killed and reaped), free ports, waiting with a deadline.
 #pragma once

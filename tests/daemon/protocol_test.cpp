@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The protocol library: every message survives a round trip through its JSON text; unknown
 // keys are tolerated; missing or mistyped keys are errors naming the key, never exceptions.
 #include <cmath>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Recording (.navlog writer and reader) and the calibration store: label daemon.
 add_executable(daemon_record_log_test ${CMAKE_CURRENT_LIST_DIR}/record_log_test.cpp)
 target_link_libraries(daemon_record_log_test PRIVATE navd_record GTest::gtest_main navd_warnings)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // LogReader on damaged logs: a truncated record, a flipped byte, a bad header, garbage and random
 // truncations. Everything before the damage is yielded intact, the place is reported, later
 // files are still read, and nothing crashes or hangs.

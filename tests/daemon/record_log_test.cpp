@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Recorder -> LogReader round trip: random chunks from three sources and PPS edges come back
 // byte for byte, in order, with their stamps; rotation and the disk bound keep every file
 // readable alone.

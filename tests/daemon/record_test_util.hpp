@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers for the recording and store tests: a private temp directory, file bytes.
 #pragma once
 #include <cstdint>

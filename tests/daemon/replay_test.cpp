@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navd --replay end to end, without real time: the simulator's wire bytes (navsim export --wire)
 // are written into a recording with the receive stamps a real vehicle would give them (each
 // message after its time of validity), then navd replays it through its sensor channels, clock

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The calibration store: round trip (degrees in the file, radians inside), history bound, the
 // accept -> entry mapping, and every kind of bad file loading as nothing with a reason.
 #include <gtest/gtest.h>

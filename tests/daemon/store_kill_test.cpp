@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // kill -9 at any instant of a save leaves the old or the new calibration, never a broken file:
 // a helper (store_writer_main.cpp) saves versions 1, 2, 3, ... as fast as it can and is killed
 // with SIGKILL at random instants (0-20 ms) after its first save of the run; after every kill

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test helper for the kill -9 test: saves versions N = 1, 2, 3, ... of the calibration to the
 // file given as argv[1] as fast as it can, continuing from the version already in the file.
 // Version N has scale_factor N * 1e-6, navd_version "writer-N" and history entries N-99..N.

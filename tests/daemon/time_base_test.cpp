@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The simulation time base: vehicle seconds to wall-clock durations, as the transports' reconnect
 // back-off uses them.
 #include "daemon/app/time_base.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The simulator's wire bytes (navsim export --wire) as a vehicle would deliver them: one chunk per
 // KVH frame, NMEA epoch, DVL report and depth sentence, each stamped with a receive time after its
 // time of validity, in receive order. Shared by the replay test and the daemon benchmark.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Tests of the binary protocols (KVH), the Asio transports and the PPS sources.
 add_executable(test_drivers_kvh
   ${CMAKE_CURRENT_LIST_DIR}/kvh_framer_test.cpp

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Tests of drivers/common: CRC presets, line accumulator framing, frame buffer.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Depth: pressure -> depth formula, Valeport $PRVAT parsing (plus DBT/DPT
 // on the same stream), split reads, garbage, bad checksums, implausible values.
 #include <gtest/gtest.h>

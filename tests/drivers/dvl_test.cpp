@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Water Linked DVL (TCP JSON, serial wrz) and RDI PD6: table-driven parser
 // tests, split reads at every byte boundary, garbage, corrupted checksums,
 // truncated frames, invalid markers, sign conventions, and round trips.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test helper shared by the transport and PPS tests: run an io_context
 // until a condition holds or a timeout passes.
 #pragma once

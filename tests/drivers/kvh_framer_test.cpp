@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // KVH 1750/1775 framer/parser: table-driven tests (good frames, splits,
 // garbage, CRC, truncation, BIT, sequence, status, plausibility).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // KvhParser's step() interface (drivers/common/README.md "The parser
 // interface"): what each step returns, what message() holds, and how it is
 // counted -- the same contract as the NMEA, DVL and Keller parsers.

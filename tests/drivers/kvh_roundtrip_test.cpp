@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // KVH encoder/decoder property tests: random valid messages (fixed seeds),
 // random chunking, random garbage between frames; plus "no allocation per message".
 #include <gtest/gtest.h>

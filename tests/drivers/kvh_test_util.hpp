@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Helpers shared by the KVH tests: a recording on_message callback and frame builders.
 #pragma once
 #include <cstdint>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navdecode CLI contract: keys, one JSON object per line, final stats line,
 // exit status 0 on any input (garbage included), 1 for an unreadable file,
 // non-zero for a bad command line or an unknown protocol.

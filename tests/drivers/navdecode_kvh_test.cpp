@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navdecode --protocol kvh1750: the JSON key contract, stats, exit status 0 on
 // garbage, for formats A, B and C and split reads.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // NMEA encoder: rounding, hemispheres, empty fields, length, checksum, and
 // encode -> parse round trips over random valid messages (fixed seeds).
 #include <gtest/gtest.h>

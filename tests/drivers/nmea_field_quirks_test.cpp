@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Real receivers' odd optional fields must never cost the sentence (gpsd's
 // policy, which decodes every one of these): one test per quirk, each on a
 // sentence written here with a correct checksum. The optional field becomes

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Regression over gpsd's real NMEA captures (shared/data/gpsd-nmea): every
 // .log is fed through NmeaParser in odd chunk sizes (or split at the
 // capture's Delay-Cookie write boundaries), and for every sentence we decode

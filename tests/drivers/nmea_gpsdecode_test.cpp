@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Our NMEA output checked by a real client: gpsd's `gpsdecode` (package
 // gpsd-clients; scripts/setup-deps.sh installs it). Several epochs of
 // GGA+RMC+VTG+HDT+ZDA+GST with a real date are encoded, fed to gpsdecode,

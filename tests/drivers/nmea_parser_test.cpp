@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Table-driven tests of the NMEA 0183 parser: good sentences of every type,
 // split reads at every byte boundary, garbage, corrupted checksums, missing
 // checksums, truncated and over-long lines. What happens to a sentence with a

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A test's NMEA sentence from its body: "$" + body + "*" + the checksum in two uppercase hex
 // digits + CR LF (NMEA 0183: the XOR of every byte between '$' and '*').
 #pragma once

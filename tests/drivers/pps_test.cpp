@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // PPS sources: the Asio reader with the pipe test double (dedup by sequence,
 // explicit clock, error recovery, fd ownership), and the error handling of the
 // libgpiod and kernel-PPS paths (no GPIO or PPS hardware on our machines).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Test helper: a socat-made pseudo-terminal pair
 // (`socat -d -d pty,raw,echo=0[,link=A] pty,raw,echo=0[,link=B]`), the pty
 // names parsed from socat's stderr. Killed (SIGTERM, then waited) on destruction.

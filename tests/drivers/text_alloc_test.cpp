@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // "Never allocates per message": counts heap allocations made while the
 // parsers run over a stream (global operator new replaced in this binary
 // only). NMEA, PD6, Water Linked serial, depth ($PRVAT) and Keller must make

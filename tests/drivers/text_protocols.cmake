@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Tests of the text-protocol drivers (drivers/common, nmea, dvl, depth, tools).
 # Included by tests/drivers/CMakeLists.txt.
 set(_tp_dir "${CMAKE_CURRENT_LIST_DIR}")

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Transport tests on real pseudo-terminals (socat) and loopback TCP/UDP:
 // odd chunk sizes arrive intact, stamps are monotonic, readers survive the far
 // end going away and coming back. Every wait is bounded.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Fuzz target for the KVH binary parser. The parser sources are compiled into
 # the target so libFuzzer's coverage instrumentation and the sanitizers see them.
 set(_kvh_dir ${PROJECT_SOURCE_DIR}/drivers/kvh)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: depth port parser (Valeport $PRVAT + DBT/DPT).
 #include "drivers/depth/prvat.hpp"
 #include "fuzz_split_check.hpp"

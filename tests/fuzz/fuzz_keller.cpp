@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: Keller bus function 73 framer/parser.
 #include "drivers/depth/keller.hpp"
 #include "fuzz_split_check.hpp"

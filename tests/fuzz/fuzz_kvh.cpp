@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target for the KVH 1750/1775 framer and parser.
 // First byte picks the format and config; the rest is fed in chunks whose
 // sizes come from the data itself, so chunk boundaries are fuzzed too.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: NMEA 0183 parser (framing, splitter, decoders) and the
 // encoder fed with whatever the decoder accepted.
 #include <variant>

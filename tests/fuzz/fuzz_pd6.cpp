@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: Teledyne RDI PD6 parser.
 #include "drivers/dvl/pd6.hpp"
 #include "fuzz_split_check.hpp"

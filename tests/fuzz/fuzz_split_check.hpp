@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Shared helper of the text-protocol fuzz targets: runs a parser over the
 // input twice -- in one chunk, and in chunks whose sizes come from the input
 // itself -- and aborts if the decoded line sequences differ (chunk boundaries

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: Water Linked DVL TCP JSON parser.
 #include "drivers/dvl/wl_json.hpp"
 #include "fuzz_split_check.hpp"

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // libFuzzer target: Water Linked DVL serial (wrz, CRC-8) parser.
 #include "drivers/dvl/wl_serial.hpp"
 #include "fuzz_split_check.hpp"

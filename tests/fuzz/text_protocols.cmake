@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # libFuzzer targets of the text protocols (NAVD_BUILD_FUZZ=ON, clang; run by
 # scripts/fuzz-smoke.sh). The parser libraries are instrumented for coverage
 # and sanitizers in this configuration only.

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Navigation-core tests (label nav): strapdown, error model and Jacobians, filter, calibration
 # manager, chi-square gate, allocations, alignment. One program per file.
 foreach(t strapdown_test local_gravity_test increment_corrections_test imu_sample_check_test jacobian_test covariance_test filter_test calibration_manager_test chi_square_test allocation_test

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Alignment tests with an exact-truth generator written here (no simulator dependency).
 //
 // Truth: a body whose position relative to an Earth-fixed NED tangent frame at the mooring is

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The per-sample path allocates nothing: global operator new is counted while the filter runs
 // IMU steps and every kind of update.
 #include <gtest/gtest.h>

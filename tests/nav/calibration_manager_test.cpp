@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Calibration manager: modes, preconditions with reasons, convergence decision, accept/reject
 // that never lose the stored calibration, pause on lost aiding.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The block-structured covariance propagation and the expanded Joseph update against dense
 // reference formulas written without any of the fast paths' structure (nav/covariance.hpp):
 // an index slip in a block, a missing coupling or a wrong order of the transition's series shows

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Filter behaviour: consistency (NEES / NIS against chi-square bounds over seeded runs), DVL
 // calibration converging inside its sigma, gating, refusal of NaN/inf, latency handling.
 #include <gtest/gtest.h>

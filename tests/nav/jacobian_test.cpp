@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Every analytic Jacobian against a numerical one: the error-model F (via the nonlinear
 // continuous-time INS dynamics written out independently here) and each measurement H (by
 // perturbing the nominal state with the filter's own error definitions, dx = true - estimate).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The mechanization's linearized normal gravity (nav/local_gravity.hpp) against GeographicLib's
 // model it stands for, over the whole box in which a reference is kept.
 #include <gtest/gtest.h>

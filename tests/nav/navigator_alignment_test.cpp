@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Navigator's alignment phases end to end: moored self-alignment (Coarse -> Fine ->
 // Navigating) and in-motion alignment from GNSS, each reaching an attitude inside the sigma
 // it reports.

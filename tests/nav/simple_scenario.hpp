@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A small, self-contained scenario for filter tests: a vehicle circling at constant speed and
 // turn rate. Truth is defined as the strapdown mechanization of the perfect increments (the
 // mechanization itself is validated in strapdown_test.cpp); sensors add seeded noise.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Strapdown mechanization against cases that can be done by hand.
 #include <gtest/gtest.h>
 

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # `navsim emulate` (sim/emulate/): the emulated vehicle on ptys, TCP and UDP.
 add_executable(sim_emulate_test ${CMAKE_CURRENT_LIST_DIR}/emulate_test.cpp)
 target_link_libraries(sim_emulate_test PRIVATE sim_emulate navd_config GTest::gtest_main navd_warnings)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The emulator's fault injection (sim/emulate/control_command.hpp): the control grammar, the pty
 // that hangs up and comes back at the same link, the DVL server that stops and listens again on
 // its port, and, through DIR/control of a running `navsim emulate`, all three faults end to end

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `navsim emulate` (sim/emulate/): the emulated vehicle on real transports. A child process plays
 // traj03 at 20x; the test reads the three ptys, the DVL's TCP server (twice: a reconnect) and the
 // PPS datagrams for a few seconds, decodes everything with the drivers' parsers and compares the

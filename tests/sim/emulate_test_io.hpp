@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What the emulator's tests use to reach its transports as navd would: a pty opened raw and
 // non-blocking, a TCP client and a UDP receiver on loopback.
 #pragma once

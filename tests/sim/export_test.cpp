@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `navsim export`: file names and header lines are a contract with other tools.
 #include <gtest/gtest.h>
 

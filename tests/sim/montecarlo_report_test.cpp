@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Monte Carlo records and their writers: sharding plan, runs.csv round trip, statistics,
 // gnuplot columns by name, and the merge's checks (on hand-made rows, no simulation).
 #include <gtest/gtest.h>

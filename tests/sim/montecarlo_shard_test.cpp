@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `navsim montecarlo --shard I/N` + `navsim montecarlo-merge`: the shards of a run, merged, give
 // the bytes one unsharded run writes (the batch engines of docs/results.md rely on it).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // End-to-end: the simulator driving nav::Navigator. A seeded calibration on TRAJ03 converges and
 // its estimate lies inside its own sigma; `navsim run --json` prints the contract's keys.
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Scenario files: the shipped TOML files parse, match the built-in defaults, and bad input is
 // refused with file, key and reason.
 #include <gtest/gtest.h>

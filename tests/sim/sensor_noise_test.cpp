@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Sensor noise statistics against their specs. Fixed seeds; every tolerance is a few times the
 // statistical uncertainty of its estimate (stated next to it).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Simulator tests (sim/): one program per file.
 foreach(t strapdown_reproduction_test trajectory_test sensor_noise_test scenario_test export_test run_test
         wire_export_test montecarlo_report_test montecarlo_shard_test)

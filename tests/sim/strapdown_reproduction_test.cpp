@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The test that matters: perfect increments from the simulator's truth, fed to nav::Strapdown,
 // must reproduce the truth over each whole built-in trajectory (~1630 s, waves on). The two sides
 // share only nav/earth.hpp, so a sign or convention error on either side shows up here.

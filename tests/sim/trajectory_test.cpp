@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Trajectory generator and truth: lengths and speeds, smoothness, and the consistency of the
 // analytic derivatives with the integrated position (checked by finite differences).
 #include <gtest/gtest.h>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `navsim export --wire` (sim/wire_export.hpp): every wire file decodes back with the drivers'
 // own parsers, with zero rejects, one message per CSV row, and the CSV values to the protocol's
 // resolution. Also through navdecode (the command-line decoder) and through the navsim CLI.

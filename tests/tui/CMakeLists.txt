@@ -1,3 +1,4 @@
+# SPDX-License-Identifier: Apache-2.0
 # Tests of navtui (label tui): the pure view model, the client pieces, and end to end in tmux.
 find_program(NAVD_TMUX tmux)
 find_package(nlohmann_json 3 REQUIRED)

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navtui's non-blocking client against a fake navd (history on every (re)connect, commands,
 // read-only on a permission refusal, reconnecting with back-off), the replay source, the
 // command line, and the pilot's words for navd's replies.

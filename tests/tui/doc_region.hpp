@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The generated parts of docs/tui.md: text between `<!-- NAME: begin ... -->` and
 // `<!-- NAME: end -->` lines, written by the tests that produce it (NAVTUI_UPDATE_DOCS=1) and
 // compared by them otherwise; each screen in it is a fenced block under `<!-- capture: ID -->`.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // docs/tui.md's screenshots are what navtui shows: the scripted calibration (telemetry_script.hpp)
 // played as `navtui --replay telemetry.jsonl --paused` steps it, and a live session against navd,
 // through the pure view model and its text rendering (frame_text, which the tmux test checks

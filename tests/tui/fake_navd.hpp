@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A small stand-in for navd's control socket in the TUI tests: a Unix socket in a private
 // directory that answers like navd (protocol/reply.hpp's functions), streams telemetry to
 // subscribers, records every request, applies an accept to its stored calibration, can refuse

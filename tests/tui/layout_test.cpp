@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Nothing a pilot reads is cut at 80x24: every line of every panel, the header, the key line and
 // the overlays fit their room, for every line of the scripted calibration in every wizard step
 // and the overview, ASCII and UTF-8, with the confirmations, notices and connection states; and

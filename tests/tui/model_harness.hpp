@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The scripted calibration (telemetry_script.hpp) played into a PlotStore and a UiState as
 // navtui's main loop does (append, then follow), and a frame of it as text: the view model tests,
 // the layout checks and the docs captures all look at navtui through this.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A scripted calibration as navd would report it, for the TUI tests: pre-checks failing one by
 // one (alignment, GNSS, bottom lock), collecting over a starboard loop, a port loop with a GNSS
 // outage, a straight leg and a speed change, then converged with roll not excited. Values are

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navtui in a detached tmux pane for the end-to-end tests (docs/tui.md, "Testing a TUI"): the
 // real program at a fixed size, driven with send-keys and read with capture-pane; and the
 // screens file the captures are written to (the text screenshots in docs/tui.md).

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navtui end to end against the real system (label e2e): `navsim emulate` at 10x real time and
 // navd on the navd.toml it writes (tests/daemon/e2e_system.hpp: private directory, free ports,
 // process groups killed), navtui in tmux panes of 80x24 and 160x48 driven only with keys. The

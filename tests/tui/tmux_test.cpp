@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navtui end to end in tmux (docs/tui.md, "Testing a TUI"): the real program in detached panes
 // of 80x24 and 160x48, driven with send-keys and read with capture-pane. A replay of the
 // scripted calibration (telemetry_script.hpp) stepped record by record shows the pre-checks,

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The pure view model from the scripted calibration (telemetry_script.hpp): every wizard step,
 // every verdict and reason, the decision's differences and confirmation, small and large
 // terminals, ASCII and UTF-8, the too-small message; and the pure helpers under it.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navtui: the calibration pilot's terminal UI (docs/tui.md). One poll() loop over the
 // keyboard and navd's socket (or a replay), one batched redraw per frame at 4 Hz.
 #include <csignal>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navtui's command line: --socket PATH (default $NAVD_SOCKET, else /run/navd/navd.sock) or
 // --replay FILE [--speed N] [--paused]; --ascii forces ASCII glyphs.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // `navtui --replay FILE`: a recorded telemetry stream (one JSON line each, as `navctl watch
 // --json` prints them; plain Status objects as `navctl status --json` prints are read too)
 // played back at its own pace times --speed, for training and for tests. Space pauses, `n`

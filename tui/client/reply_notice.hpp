@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A command's reply from navd in the pilot's words: what was written (the accept's `saved`,
 // `accepted`, `stored` from the daemon's handler) or why it was refused.
 #pragma once

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // navtui's connection to navd: a non-blocking Unix-socket client for a poll() loop (no
 // threads). It subscribes to telemetry, asks for the history on every (re)connect so the plots
 // are restored, keeps only the latest telemetry (docs/tui.md, "Over ssh": never slow the

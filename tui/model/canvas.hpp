@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // A plot rasterised into terminal cells: braille (each cell a 2x4 dot grid, U+2800 + 8 bits,
 // as ttyplot and btop draw; docs/tui.md) when the terminal is UTF-8, one glyph per cell
 // otherwise. A cell belongs to the last series that touched it, so styles never mix in a cell.

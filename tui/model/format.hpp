@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Fixed-width text for the panels: numbers with "n/a" for unknown values so columns never jump
 // (docs/tui.md, cgps), the parameters' symbols and units, durations, progress bars.
 #pragma once

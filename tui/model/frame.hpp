@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // What one frame of navtui shows, as plain data: the pure view model produces it from the
 // telemetry and the UI state, the ncurses renderer draws it, and the tests read it as text.
 // Positions are terminal cells (row, column) from the top-left corner of the screen.

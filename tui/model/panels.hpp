@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // Inside the view model: one builder per panel, and the stacking layout that gives rows to
 // panels by priority and drops the least important ones when the terminal is short.
 #pragma once

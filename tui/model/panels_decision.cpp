@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The wizard's decision: old versus new with sigma and the difference, the per-parameter accept
 // toggles, what an accept will write, and the stored calibration with its history.
 #include <cmath>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The overview screen: solution, sensors, warnings, time sync / outputs / recording.
 #include <cmath>
 

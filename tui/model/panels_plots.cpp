@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The wizard's plots: the track in local metres with the suggested figure-eight, and each
 // parameter's estimate with its +/-1 sigma band against time (the paper's figures 17-18, live).
 #include <algorithm>

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The calibration wizard's text panels: the pause banner, the pre-checks, the pilot's
 // instruction with the information bar, the per-loop coverage and the verdict.
 #include <algorithm>

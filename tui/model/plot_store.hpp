@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The plots' memory: the calibration's parameter estimates and track since it started, restored
 // from navd's `history` on (re)connect and extended from telemetry at the history period, plus
 // the per-loop rows of the manoeuvre. Pure data and functions (no I/O), bounded in size.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The pilot's side of navtui: which screen and wizard step is shown, the accept toggles, the
 // pending confirmation, help, and the last notice; changed only by keys and by the calibration
 // state (the wizard follows the calibration unless the pilot looks elsewhere). Pure.

@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The pure view model: telemetry (Status), the plots' history, the terminal's size and
 // capabilities and the UI state in, a Frame (what to draw where) out. Everything navtui shows is
 // decided here, so it is unit-tested without a terminal.

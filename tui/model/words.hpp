@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The calibration's codes in plain words for the pilot (docs/protocol.md lists the codes):
 // reasons, verdicts, instructions, and what to do while the estimation is paused.
 #pragma once

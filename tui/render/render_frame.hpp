@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The Frame onto ncurses: one function per part (header, panel, plot, overlay, keys, the
 // too-small message), drawn into stdscr and sent in one batch per frame (wnoutrefresh +
 // doupdate: ncurses sends only what changed, so a slow ssh link keeps up).

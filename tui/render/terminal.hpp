@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: Apache-2.0
 // The ncurses terminal: set up and torn down with the object, what it can do (UTF-8 from the
 // locale, colour only when the terminal has it and NO_COLOR is unset; docs/tui.md), and keys
 // translated to the view model's codes.

@@ -18,6 +18,11 @@ option(NAVD_BUILD_TESTS "Build GoogleTest tests" ON)
 option(NAVD_BUILD_BENCH "Build Google Benchmark programs" ON)
 option(NAVD_BUILD_FUZZ "Build libFuzzer targets (needs clang)" OFF)
 
+# The version every program prints (--version), from project() above: the one place it is set
+# (debian/changelog must agree; a package test checks).
+add_library(navd_version INTERFACE)
+target_compile_definitions(navd_version INTERFACE NAVD_VERSION="${PROJECT_VERSION}")
+
 # Warnings for our own targets only (never overwrite CMAKE_CXX_FLAGS wholesale).
 add_library(navd_warnings INTERFACE)
 target_compile_options(navd_warnings INTERFACE -Wall -Wextra -Wpedantic)
@@ -46,5 +51,7 @@ if(NAVD_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# Install to FHS paths and the Debian package (CPack).
-include(cmake/packaging.cmake)
+# Manual pages generated from the programs' --help, and the install rules the Debian packages
+# (debian/) are built from.
+include(cmake/manpages.cmake)
+include(cmake/install.cmake)

@@ -10,7 +10,8 @@
 # Environment: NAVD_SPEED (default 10: the manoeuvre in about 3 minutes), NAVD_RUN_DIR, NAVD_NO_TUI=1.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-"$root/scripts/build.sh"
+# Only what this job runs, not the tests and benchmarks (scripts/test.sh builds everything).
+"$root/scripts/build.sh" navd navctl navtui navsim
 build="${NAVD_BUILD_DIR:-$root/build}"
 
 # True mounting as the paper measured at sea (table 8): (0.69, -2.19, 1.36) deg and 5.4 %.

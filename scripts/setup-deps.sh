@@ -8,6 +8,8 @@ pkgs=(
   libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libsystemd-dev
   libncurses-dev libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox socat tmux gpsd gpsd-clients
+  help2man man-db systemd
+  debhelper lintian
 )
 missing=()
 for p in "${pkgs[@]}"; do

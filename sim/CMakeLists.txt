@@ -25,7 +25,7 @@ target_link_libraries(sim PUBLIC drivers_kvh drivers_nmea drivers_dvl drivers_de
 target_compile_definitions(sim PRIVATE NAVD_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config/sim")
 
 add_executable(navsim ${CMAKE_CURRENT_SOURCE_DIR}/navsim_main.cpp)
-target_link_libraries(navsim PRIVATE sim CLI11::CLI11 navd_warnings)
+target_link_libraries(navsim PRIVATE sim CLI11::CLI11 navd_version navd_warnings)
 
 # `navsim emulate`: the simulated vehicle on real transports (sim/emulate/).
 add_subdirectory(emulate)

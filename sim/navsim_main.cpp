@@ -20,6 +20,7 @@
 
 int main(int argc, char** argv) {
   CLI::App app{"navsim: simulator for the navd INS/DVL/GNSS navigation core"};
+  app.set_version_flag("--version", std::string("navsim ") + NAVD_VERSION);
   app.require_subcommand(1);
 
   sim::CliOverrides ex_opt;

@@ -41,4 +41,4 @@ target_include_directories(navtui_options PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(navtui_options PUBLIC navd_protocol PRIVATE navd_warnings)
 
 add_executable(navtui app/navtui_main.cpp)
-target_link_libraries(navtui PRIVATE navtui_render navtui_client navtui_options navtui_model navd_warnings)
+target_link_libraries(navtui PRIVATE navtui_render navtui_client navtui_options navtui_model navd_version navd_warnings)

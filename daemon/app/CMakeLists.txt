@@ -7,9 +7,8 @@ add_library(navd_app STATIC
   start_marker.cpp
   stored_calibration.cpp)
 target_include_directories(navd_app PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(navd_app PUBLIC NAVD_VERSION="${PROJECT_VERSION}")
 target_link_libraries(navd_app PUBLIC navd_core navd_config navd_control navd_protocol navd_output navd_record
-                      navd_log navd_notify drivers_transport drivers_pps Boost::boost PRIVATE navd_warnings)
+                      navd_log navd_notify drivers_transport drivers_pps Boost::boost navd_version PRIVATE navd_warnings)
 
 add_executable(navd navd_main.cpp)
 target_link_libraries(navd PRIVATE navd_app CLI11::CLI11 navd_warnings)

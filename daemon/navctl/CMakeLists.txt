@@ -7,4 +7,4 @@ target_include_directories(navctl_lib PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(navctl_lib PUBLIC navd_protocol PRIVATE fmt::fmt navd_warnings)
 
 add_executable(navctl navctl_main.cpp)
-target_link_libraries(navctl PRIVATE navctl_lib CLI11::CLI11 navd_warnings)
+target_link_libraries(navctl PRIVATE navctl_lib CLI11::CLI11 navd_version navd_warnings)

@@ -47,6 +47,7 @@ int main(int argc, char** argv) {
   using namespace navd::navctl;
   CLI::App app{"navctl: talk to navd over its control socket.", "navctl"};
   app.footer(std::string(kExitCodesHelp) + "\nThe socket defaults to $NAVD_SOCKET, else /run/navd/navd.sock.");
+  app.set_version_flag("--version", std::string("navctl ") + NAVD_VERSION);
   app.require_subcommand(1);
   Connection conn;
   conn.socket_path = default_socket();
@@ -92,6 +93,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
     app.exit(e);

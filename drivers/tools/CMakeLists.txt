@@ -18,4 +18,4 @@ add_executable(navdecode
   decode_kvh.cpp)
 target_include_directories(navdecode PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(navdecode PRIVATE drivers_common drivers_nmea drivers_dvl drivers_depth drivers_kvh
-  nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt navd_warnings)
+  nlohmann_json::nlohmann_json CLI11::CLI11 fmt::fmt navd_version navd_warnings)

@@ -19,6 +19,7 @@
 int main(int argc, char** argv) {
   const auto& decoders = drivers::tools::all_decoders();
   CLI::App app{"navdecode: decode a sensor byte stream to JSON lines"};
+  app.set_version_flag("--version", std::string("navdecode ") + NAVD_VERSION);
   std::vector<std::string> names;
   for (const auto& d : decoders) names.push_back(d.name);
   std::string protocol;

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: Apache-2.0
-# systemd notify, logging, and the installed package.
+# systemd notify, logging, and the system integration files.
 
 add_executable(daemon_notify_test ${CMAKE_CURRENT_LIST_DIR}/notify_test.cpp ${CMAKE_CURRENT_LIST_DIR}/notify_watchdog_test.cpp)
 target_link_libraries(daemon_notify_test PRIVATE navd_notify GTest::gtest_main navd_warnings)
@@ -13,20 +13,8 @@ add_executable(daemon_log_test
 target_link_libraries(daemon_log_test PRIVATE navd_log GTest::gtest_main navd_warnings)
 gtest_discover_tests(daemon_log_test PROPERTIES LABELS daemon)
 
-# The installed package: the .deb built by CPack (after the build; never alongside another
-# packaging run), its contents, the unit verified and scored, the sysusers/tmpfiles snippets.
-add_test(NAME daemon_packaging_build_deb
-         COMMAND ${CMAKE_COMMAND} -DCPACK=${CMAKE_CPACK_COMMAND} -DCPACK_CONFIG=${CMAKE_BINARY_DIR}/CPackConfig.cmake
-                 -DPACKAGE_DIR=${CMAKE_BINARY_DIR}/package -P ${CMAKE_CURRENT_LIST_DIR}/packaging_build_deb.cmake)
-set_tests_properties(daemon_packaging_build_deb PROPERTIES
-  LABELS daemon FIXTURES_SETUP navd_deb RESOURCE_LOCK packaging TIMEOUT 900)
-
-add_test(NAME daemon_packaging_deb_contents
-         COMMAND ${CMAKE_COMMAND} -DPACKAGE_DIR=${CMAKE_BINARY_DIR}/package
-                 -P ${CMAKE_CURRENT_LIST_DIR}/packaging_check_deb.cmake)
-set_tests_properties(daemon_packaging_deb_contents PROPERTIES
-  LABELS daemon FIXTURES_REQUIRED navd_deb RESOURCE_LOCK packaging)
-
+# The unit verified and scored, the sysusers/tmpfiles snippets applied to a scratch root (the
+# packages themselves: tests/package).
 add_test(NAME daemon_packaging_unit_verify
          COMMAND ${CMAKE_COMMAND} -DUNIT=${PROJECT_SOURCE_DIR}/systemd/navd.service -DNAVD_BINARY=$<TARGET_FILE:navd>
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/packaging-unit-verify

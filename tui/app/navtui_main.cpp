@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <ctime>
 #include <memory>
 #include <optional>
@@ -145,6 +146,10 @@ int main(int argc, char** argv) {
   app.opt = parsed.value();
   if (app.opt.help) {
     std::fputs(navd::tui::usage().c_str(), stdout);
+    return 0;
+  }
+  if (app.opt.version) {
+    std::printf("navtui %s\n", NAVD_VERSION);
     return 0;
   }
   if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO)) {

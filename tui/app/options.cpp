@@ -14,7 +14,9 @@ std::string usage() {
          "  --replay FILE  play a recorded telemetry stream (navctl watch --json) instead\n"
          "  --speed N      replay N times faster than recorded (default 1)\n"
          "  --paused       start the replay paused (space resumes, n steps)\n"
-         "  --ascii        ASCII glyphs even in a UTF-8 locale\n";
+         "  --ascii        ASCII glyphs even in a UTF-8 locale\n"
+         "  --help         print this help and exit\n"
+         "  --version      print navtui's version and exit\n";
 }
 
 protocol::Result<Options> parse_options(const std::vector<std::string>& args, const char* env_socket) {
@@ -31,6 +33,7 @@ protocol::Result<Options> parse_options(const std::vector<std::string>& args, co
     };
     std::string v;
     if (a == "--help" || a == "-h") o.help = true;
+    else if (a == "--version") o.version = true;
     else if (a == "--ascii") o.force_ascii = true;
     else if (a == "--paused") o.start_paused = true;
     else if (a == "--socket") {

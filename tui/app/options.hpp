@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 // navtui's command line: --socket PATH (default $NAVD_SOCKET, else /run/navd/navd.sock) or
-// --replay FILE [--speed N] [--paused]; --ascii forces ASCII glyphs.
+// --replay FILE [--speed N] [--paused]; --ascii forces ASCII glyphs; --help, --version.
 #pragma once
 #include <optional>
 #include <string>
@@ -19,6 +19,7 @@ struct Options {
   bool start_paused = false;
   bool force_ascii = false;
   bool help = false;
+  bool version = false;
 };
 
 /// `env_socket`: $NAVD_SOCKET (null when unset).

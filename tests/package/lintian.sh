@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: Apache-2.0
+# lintian on every built package (the .changes names them all, the -dbgsym ones too): any tag
+# at error, warning or info level fails. An override belongs in debian/*.lintian-overrides
+# with a comment saying why it is right; overridden tags are not printed.
+#   lintian.sh PACKAGE_DIR
+set -euo pipefail
+dir="$1"
+shopt -s nullglob
+changes=("$dir"/navd_*.changes)
+if ((${#changes[@]} != 1)); then
+  echo "expected one navd_*.changes in $dir, found ${#changes[@]}" >&2
+  exit 1
+fi
+echo "lintian --display-info --fail-on error,warning,info ${changes[0]}"
+set +e
+tags=$(lintian --display-info --fail-on error,warning,info "${changes[0]}" 2>&1)
+rc=$?
+set -e
+if ((rc != 0)) || [[ -n "$tags" ]]; then
+  printf '%s\n' "$tags"
+  echo "lintian: $(grep -c '^[EWI]:' <<<"$tags" || true) tags (exit $rc)" >&2
+  exit 1
+fi
+debs=("$dir"/*.deb)
+echo "lintian: no tags on the ${#debs[@]} packages of $(basename "${changes[0]}")"

@@ -16,6 +16,7 @@ add_library(nav STATIC
   measurement_models.cpp
   motion_alignment.cpp
   navigator.cpp
+  predicted_drift.cpp
   strapdown.cpp)
 target_include_directories(nav PUBLIC ${PROJECT_SOURCE_DIR} ${GeographicLib_INCLUDE_DIRS})
 target_link_libraries(nav PUBLIC Eigen3::Eigen ${GeographicLib_LIBRARIES} PRIVATE navd_warnings)

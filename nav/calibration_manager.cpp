@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "nav/eskf.hpp"
+#include "nav/predicted_drift.hpp"
 
 namespace nav {
 
@@ -30,6 +31,7 @@ const char* to_string(CalibrationReason r) {
     case CalibrationReason::NotStable: return "estimate_not_stable";
     case CalibrationReason::WindowNotFilled: return "stability_window_not_filled";
     case CalibrationReason::OutOfBounds: return "estimate_out_of_bounds";
+    case CalibrationReason::DriftAboveTarget: return "drift_above_target";
   }
   return "?";
 }
@@ -320,7 +322,16 @@ void CalibrationManager::track_manoeuvre(const Solution& sol, double dt) {
 }
 
 void CalibrationManager::on_step(const Solution& sol) {
-  if (status_.mode != CalibrationMode::Calibrate) return;
+  if (status_.mode != CalibrationMode::Calibrate) {
+    // The calibration in use (consider states with its stored sigma): what it implies for the dive.
+    if (sol.phase != AlignPhase::Navigating) {
+      status_.predicted_drift_percent_dt = -1.0;  // no heading yet: nothing to predict from
+    } else if (seconds_between(last_eval_, sol.t) >= 1.0) {
+      last_eval_ = sol.t;
+      status_.predicted_drift_percent_dt = predicted_drift_percent_dt(eskf_.P(), eskf_.sound_speed_estimated(), eskf_.calibration().scale_factor);
+    }
+    return;
+  }
   const double dt = have_last_step_ ? seconds_between(last_step_, sol.t) : 0.0;
   if (have_last_step_ && dt > 0) track_manoeuvre(sol, dt);
   last_step_ = sol.t;
@@ -400,13 +411,14 @@ CalibrationManager::ParameterCheck CalibrationManager::evaluate_parameter(int i,
 }
 
 void CalibrationManager::decide_state(const Solution& sol, bool in_bounds, bool all_sigma, bool window_full,
-                                      bool all_stable) {
+                                      bool all_stable, bool drift_ok) {
   if (status_.paused) return;
   CalibrationReason why = CalibrationReason::None;
   if (!in_bounds) why = CalibrationReason::OutOfBounds;
   else if (!all_sigma) why = CalibrationReason::SigmaAboveThreshold;
   else if (!window_full) why = CalibrationReason::WindowNotFilled;
   else if (!all_stable) why = CalibrationReason::NotStable;
+  else if (!drift_ok) why = CalibrationReason::DriftAboveTarget;
   if (why == CalibrationReason::None && status_.state != CalibrationState::Converged)
     status_.convergence_time_s = seconds_between(status_.started, sol.t);
   status_.state = why == CalibrationReason::None ? CalibrationState::Converged : CalibrationState::Collecting;
@@ -440,7 +452,13 @@ void CalibrationManager::evaluate(const Solution& sol) {
       status_.weakest = i;
     }
   }
-  decide_state(sol, in_bounds, all_sigma, window_full, all_stable);
+  status_.predicted_drift_percent_dt = sol.phase == AlignPhase::Navigating
+                                          ? predicted_drift_percent_dt(eskf_.P(), eskf_.sound_speed_estimated(), eskf_.calibration().scale_factor)
+                                          : -1.0;
+  const bool drift_ok = !(cfg_.target_drift_percent_dt > 0.0) ||
+                        (status_.predicted_drift_percent_dt >= 0.0 &&
+                         status_.predicted_drift_percent_dt <= cfg_.target_drift_percent_dt);
+  decide_state(sol, in_bounds, all_sigma, window_full, all_stable, drift_ok);
   const bool converged = status_.state == CalibrationState::Converged;
   status_.progress = converged ? 1.0 : std::min(progress, 0.99);
   set_instruction();

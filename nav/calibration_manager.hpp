@@ -32,6 +32,7 @@ enum class CalibrationReason : std::uint8_t {
   NotStable,             ///< sigma fine but the estimate still moves more than the band
   WindowNotFilled,       ///< not yet a full stability window of data
   OutOfBounds,           ///< an estimate outside the sanity bounds
+  DriftAboveTarget,      ///< the dead-reckoning drift it implies is above target_drift_percent_dt
 };
 const char* to_string(CalibrationMode m);
 const char* to_string(CalibrationState s);
@@ -101,6 +102,9 @@ struct CalibrationStatus {
   bool paused = false;
   Time started;
   double convergence_time_s = -1.0;  ///< since start, when first converged (-1: never)
+  /// The dead-reckoning drift the calibration in the filter implies, % of distance travelled at
+  /// 1 sigma (nav/predicted_drift.hpp); -1 until computed.
+  double predicted_drift_percent_dt = -1.0;
   double progress = 0.0;             ///< information gathered, 0..1; 1 only when converged
   std::array<ParameterStatus, 4> params{};
   int weakest = kAlpha;              ///< parameter with the least information gained
@@ -170,7 +174,8 @@ class CalibrationManager {
   void evaluate(const Solution& sol);
   ParameterCheck evaluate_parameter(int i, double value, double sigma, double threshold, double band,
                                     bool window_full);
-  void decide_state(const Solution& sol, bool in_bounds, bool all_sigma, bool window_full, bool all_stable);
+  void decide_state(const Solution& sol, bool in_bounds, bool all_sigma, bool window_full, bool all_stable,
+                    bool drift_ok);
   double scale_factor_floor() const;  ///< scale_factor_sigma_floor for this calibration so far
   std::array<double, 4> thresholds() const;
   std::array<double, 4> stable_bands() const;

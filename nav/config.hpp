@@ -52,9 +52,11 @@ struct DvlSpec {
   /// (t_valid as delivered). Typical DVLs report tens to hundreds of ms after the ping.
   double time_offset_s = 0.0;
   /// Estimate the unknown rest of the offset as a filter state (observable from accelerations
-  /// and turns) with this prior sigma and random walk.
-  bool estimate_time_offset = false;
-  double time_offset_sigma_s = 0.05;
+  /// and turns) with this prior sigma and random walk. On by default: a DVL's latency is known
+  /// exactly only when its clock is synchronised, and even 10 ms unmodelled costs 0.65 deg of
+  /// misalignment (docs/results.md, "Realistic sensors"); estimated, it costs nothing measurable.
+  bool estimate_time_offset = true;
+  double time_offset_sigma_s = 0.1;
   double time_offset_process_s_per_sqrt_s = 0.0;
   /// A DVL rejected by the gate for position_reset_after_s while it reports bottom lock means the
   /// INS velocity is wrong: its covariance is reset. Not when the DVL's own covariance (figure of
@@ -67,23 +69,29 @@ struct DvlSpec {
   /// k, not the water of the calibration run. Since e multiplies the same vector as k, only its
   /// prior and correlation time tell them apart: that sets a floor on k's sigma
   /// (docs/navigation.md, "Scale factor and sound speed").
-  double bias_sigma_mps = 0.0;
+  /// Defaults: a real DVL, never a perfect one. Bias 1 mm/s (Water Linked A50 long-term accuracy
+  /// +-1.01 mm/s; Teledyne RDI Workhorse +-0.2 % +-1 mm/s); sound-speed error 0.1 % (a sound speed
+  /// from the DVL's temperature with a configured salinity off by ~1 psu: ~1.3 m/s of 1500).
+  double bias_sigma_mps = 0.001;
   double bias_tau_s = 300.0;
-  double scale_drift_sigma = 0.0;
+  double scale_drift_sigma = 0.001;
   double scale_drift_tau_s = 600.0;
   /// Lever-arm survey accuracy, 1 sigma per axis: the unknown error e adds w_nb x e to every
   /// ping, correlated from ping to ping (a constant). Held as Schmidt "consider" states (their
   /// uncertainty enters S and the cross-covariances, no update changes them) or, with
   /// estimate_lever_arm, estimated (observable from the rotation rates of waves and turns).
-  double lever_arm_sigma_m = 0.0;
+  /// Default 5 cm: a tape-measured lever arm. Told a perfect survey, a 3-4 cm error gives
+  /// 0.25 deg of roll misalignment at 5-6 sigma, all "converged" (docs/results.md).
+  double lever_arm_sigma_m = 0.05;
   bool estimate_lever_arm = false;
   /// Variation of the latency around the known + estimated offset (1 sigma): adds
-  /// sigma^2 (dh/dt)(dh/dt)^T to R.
-  double time_offset_jitter_s = 0.0;
+  /// sigma^2 (dh/dt)(dh/dt)^T to R. Default 5 ms: a serial or network delivery varies by a few
+  /// ms (no DVL datasheet states it).
+  double time_offset_jitter_s = 0.005;
   /// The velocity is the average over the ping (centred on the time of validity): a second-order
   /// error d^2/24 * d2v/dt2, entered as noise with d2v/dt2 ~ Omega |dv/dt| (Omega: the motion's
-  /// frequency, |dw/dt| / |w|).
-  double ping_duration_s = 0.0;
+  /// frequency, |dw/dt| / |w|). Default 30 ms: "tens of milliseconds" per ping.
+  double ping_duration_s = 0.03;
 };
 
 struct GnssSpec {
@@ -139,6 +147,10 @@ struct CalibrationConfig {
   /// NMEA gives HDOP, so we bound that). Unknown values (-1) do not block.
   int min_satellites = 5;
   double max_hdop = 4.0;
+  /// > 0: converged also needs the dead-reckoning drift the calibration implies (heading, gamma
+  /// and scale sigma; nav/predicted_drift.hpp) at or below this, % of distance travelled at
+  /// 1 sigma: the pilot's way to ask for a calibration good enough for the dive. 0 = off.
+  double target_drift_percent_dt = 0.0;
 };
 
 struct AlignmentConfig {

@@ -113,6 +113,10 @@ struct CalibrationInfo {
   double started_t_s = kUnknown;      ///< monotonic; unknown when never started
   double progress = 0.0;              ///< information gathered 0..1, 1 only when converged
   double convergence_time_s = -1.0;   ///< since start, when first converged (-1: never)
+  /// Dead-reckoning drift the calibration in the filter implies, % of distance travelled at
+  /// 1 sigma (nav/predicted_drift.hpp); unknown (null) before fine alignment, and from older
+  /// navd (absent: read as unknown).
+  double predicted_drift_percent_dt = kUnknown;
   std::uint64_t generation = 0;       ///< bumps on every start/accept/reject
   std::string weakest;                ///< the parameter with the least information gained
   Instruction instruction;
@@ -137,10 +141,13 @@ struct SensorStatus {
   std::uint64_t messages = 0;
   std::uint64_t bytes = 0;
   std::uint64_t reopens = 0;
-  std::vector<std::pair<std::string, std::uint64_t>> rejects;  ///< reason -> count
+  std::vector<std::pair<std::string, std::uint64_t>> rejects;  ///< reason -> count: data refused as bad
   std::uint64_t queue_overflows = 0;
   double altitude_m = -1.0;      ///< DVL: altitude above the bottom in its last report; -1 unknown (null on the wire)
   bool bottom_lock = false;      ///< DVL: its last report claimed bottom lock
+  /// reason -> count: good data navd had no use for (no course at zero speed, a sentence it does
+  /// not decode, a message the configuration leaves out); empty from older navd.
+  std::vector<std::pair<std::string, std::uint64_t>> not_used{};
   bool operator==(const SensorStatus&) const = default;
 };
 
@@ -203,6 +210,7 @@ struct Counters {
   std::uint64_t imu_rejected = 0;
   std::uint64_t imu_queue_overflows = 0;
   std::uint64_t aiding_queue_overflows = 0;
+  std::uint64_t reply_overflows = 0;  ///< commands refused because earlier replies were not taken yet
   std::uint64_t imu_gaps = 0;
   std::uint64_t position_resets = 0;
   std::uint64_t numerical_resets = 0;

@@ -83,6 +83,7 @@ void fields(V& v, P& c) {
   v("started_t_s", c.started_t_s);
   v("progress", c.progress);
   v("convergence_time_s", c.convergence_time_s);
+  v("predicted_drift_percent_dt", absent_ok(c.predicted_drift_percent_dt));  // absent from older navd
   v("generation", c.generation);
   v("weakest", c.weakest);
   v("instruction", c.instruction);
@@ -153,6 +154,7 @@ void fields(V& v, P& c) {
   v("imu_rejected", c.imu_rejected);
   v("imu_queue_overflows", c.imu_queue_overflows);
   v("aiding_queue_overflows", c.aiding_queue_overflows);
+  v("reply_overflows", c.reply_overflows);
   v("imu_gaps", c.imu_gaps);
   v("position_resets", c.position_resets);
   v("numerical_resets", c.numerical_resets);
@@ -190,8 +192,8 @@ namespace {
 
 /// The objects whose wire form is more than a list of keys: a calibration history entry (names
 /// of the parameters taken, an optional data window), the store (entries optional on read:
-/// telemetry recorded before navd sent them has none), a sensor (its reject map, and the DVL's
-/// optional altitude and bottom lock).
+/// telemetry recorded before navd sent them has none), a sensor (its reject and not-used maps,
+/// the latter optional, and the DVL's optional altitude and bottom lock).
 struct Special {
   static json to_json(const StoreEntry& e);
   static void read(JsonReader r, StoreEntry& e);
@@ -290,8 +292,9 @@ void Special::read(JsonReader r, StoreInfo& s) {
 }
 
 json Special::to_json(const SensorStatus& s) {
-  json rejects = json::object();
+  json rejects = json::object(), not_used = json::object();
   for (const auto& [reason, n] : s.rejects) rejects[reason] = n;
+  for (const auto& [reason, n] : s.not_used) not_used[reason] = n;
   return {{"name", s.name},
           {"kind", s.kind},
           {"protocol", s.protocol},
@@ -303,6 +306,7 @@ json Special::to_json(const SensorStatus& s) {
           {"bytes", s.bytes},
           {"reopens", s.reopens},
           {"rejects", std::move(rejects)},
+          {"not_used", std::move(not_used)},
           {"queue_overflows", s.queue_overflows},
           {"altitude_m", s.altitude_m >= 0.0 ? number_or_null(s.altitude_m) : json()},
           {"bottom_lock", s.bottom_lock}};
@@ -318,15 +322,18 @@ void Special::read(JsonReader r, SensorStatus& s) {
   r.count("messages", s.messages);
   r.count("bytes", s.bytes);
   r.count("reopens", s.reopens);
-  JsonReader rejects = r.object("rejects");
-  s.rejects.clear();
-  if (rejects.ok()) {
-    for (const auto& item : rejects.value().items()) {
+  auto counts = [](JsonReader map, std::vector<std::pair<std::string, std::uint64_t>>& out) {
+    out.clear();
+    if (!map.ok()) return;
+    for (const auto& item : map.value().items()) {
       std::uint64_t n = 0;
-      rejects.count(item.key().c_str(), n);
-      s.rejects.emplace_back(item.key(), n);
+      map.count(item.key().c_str(), n);
+      out.emplace_back(item.key(), n);
     }
-  }
+  };
+  counts(r.object("rejects"), s.rejects);
+  s.not_used.clear();
+  if (r.has("not_used")) counts(r.object("not_used"), s.not_used);  // absent from older navd
   r.count("queue_overflows", s.queue_overflows);
   if (r.has("altitude_m")) {
     r.number("altitude_m", s.altitude_m);

@@ -50,6 +50,13 @@ struct DvlOptions {
   /// Flat seabed this far below the sea surface (ellipsoidal height 0): the reported altitude is
   /// its vertical distance from the transducer; 0 = no altitude reported. The filter never uses it.
   double water_depth_m = 40.0;
+  /// How the DVL's own clock and report carry the latency on the wire (navsim emulate and export
+  /// only; navsim run's filter is told [filter] dvl_time_offset_s instead). The DVL's clock minus
+  /// UTC: 0 = synchronised (PTP/NTP), so navd may trust its time_of_validity; an unsynchronised
+  /// Water Linked A50 runs seconds off. transmission_delay_s: the part of latency_s after the
+  /// DVL's time_of_transmission (serial/network transfer), absent from its own tot - tov.
+  double clock_offset_s = 0.0;
+  double transmission_delay_s = 0.0;
 };
 
 struct GnssOptions {

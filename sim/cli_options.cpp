@@ -52,8 +52,10 @@ void add_scenario_options(CLI::App& app, CliOverrides& o) {
       ->check(CLI::IsMember({"on", "off"}));
 }
 
-Scenario build_scenario(const CliOverrides& o) {
-  Scenario sc = o.scenario_file.empty() ? Scenario{} : load_scenario(o.scenario_file);
+Scenario build_scenario(const CliOverrides& o, const std::string* base_toml, const std::string& base_name) {
+  Scenario sc = !o.scenario_file.empty() ? load_scenario(o.scenario_file)
+                : base_toml               ? parse_scenario(*base_toml, base_name)
+                                          : Scenario{};
   if (o.trajectory) sc.trajectory.name = *o.trajectory;
   if (o.seed) sc.seed = *o.seed;
   if (o.misalignment_deg.size() == 3)
@@ -103,7 +105,9 @@ Scenario build_scenario(const CliOverrides& o) {
   set(o.dvl_time_offset_s, sc.filter.dvl_time_offset_s);
   set(o.dvl_time_offset_sigma_s, sc.filter.dvl_time_offset_sigma_s);
   if (o.estimate_dvl_time_offset) sc.filter.estimate_dvl_time_offset = *o.estimate_dvl_time_offset == "on";
-  sc.source = o.scenario_file.empty() ? "<defaults + command line>" : o.scenario_file + " + command line";
+  sc.source = !o.scenario_file.empty() ? o.scenario_file + " + command line"
+              : base_toml               ? base_name + " + command line"
+                                        : "<defaults + command line>";
   validate(sc);
   return sc;
 }

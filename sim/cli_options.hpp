@@ -34,7 +34,9 @@ struct CliOverrides {
 
 /// Registers the shared flags on a (sub)command.
 void add_scenario_options(CLI::App& app, CliOverrides& o);
-/// Loads the scenario file (if any) and applies the overrides; throws ScenarioError / invalid_argument.
-Scenario build_scenario(const CliOverrides& o);
+/// Loads the scenario file (if any; else `base_toml` when given, else the built-in defaults) and
+/// applies the overrides; throws ScenarioError / invalid_argument.
+Scenario build_scenario(const CliOverrides& o, const std::string* base_toml = nullptr,
+                        const std::string& base_name = "");
 
 }  // namespace sim

@@ -37,6 +37,19 @@ nlohmann::json run_result_json(const RunResult& r) {
   j["sound_speed_error_est"] = r.sound_speed_error_est;
   j["sound_speed_error_sigma"] = r.sound_speed_error_sigma;
   j["convergence_time_s"] = r.convergence_time_s ? nlohmann::json(*r.convergence_time_s) : nlohmann::json(nullptr);
+  if (r.first_convergence) {
+    const FirstConvergence& f = *r.first_convergence;
+    j["first_convergence"] = {{"t_s", f.t_s},
+                              {"misalignment_est_deg", deg3(f.misalignment_est_rad)},
+                              {"misalignment_sigma_deg", deg3(f.misalignment_sigma_rad)},
+                              {"scale_factor_est", f.scale_factor_est},
+                              {"scale_factor_sigma", f.scale_factor_sigma},
+                              {"predicted_drift_percent_dt", f.predicted_drift_percent_dt >= 0.0
+                                                                 ? nlohmann::json(f.predicted_drift_percent_dt)
+                                                                 : nlohmann::json(nullptr)}};
+  } else {
+    j["first_convergence"] = nullptr;
+  }
   j["calibration_state"] = r.calibration_state;
   j["distance_m"] = r.distance_m;
   j["duration_s"] = r.duration_s;

@@ -148,6 +148,12 @@ RunResult run_simulation(const Scenario& sc, const RunOptions& opt) {
   for (const nav::ImuSample& s : st.imu) {
     nav.propagate(s);
     feeder.deliver_until(s.t);
+    if (!r.first_convergence && nav.calibration().status().convergence_time_s >= 0.0) {
+      const nav::CalibrationStatus& c = nav.calibration().status();
+      r.first_convergence = FirstConvergence{c.convergence_time_s, c.estimate.misalignment_rad,
+                                             c.estimate.sigma_misalignment_rad, c.estimate.scale_factor,
+                                             c.estimate.sigma_scale_factor, c.predicted_drift_percent_dt};
+    }
     const bool last = &s == &st.imu.back();
     if ((hist_ns > 0 && s.t.ns % hist_ns == 0) || last || s.t.ns % 1'000'000'000 == 0) {
       const RunSample rs = sample(nav.solution(), truth.at(s.t.s()), start);

@@ -38,6 +38,17 @@ struct RunSample {
   Vec3 truth_ned_m = Vec3::Zero();  ///< true position relative to the start (for the track plot)
 };
 
+/// The calibration as the manager published it when it first converged: what a pilot accepting
+/// at once would store (navd accepts at that moment in the whole-system tests).
+struct FirstConvergence {
+  double t_s = 0.0;
+  Vec3 misalignment_est_rad = Vec3::Zero();
+  Vec3 misalignment_sigma_rad = Vec3::Zero();
+  double scale_factor_est = 0.0;
+  double scale_factor_sigma = 0.0;
+  double predicted_drift_percent_dt = -1.0;  ///< dead-reckoning drift implied (-1: not computable)
+};
+
 struct RunResult {
   std::string trajectory;
   std::uint64_t seed = 0;
@@ -53,6 +64,7 @@ struct RunResult {
   bool converged = false;           ///< the calibration manager's state at the end of the run
   bool ever_converged = false;      ///< converged at some point (maybe lost again)
   std::optional<double> convergence_time_s;  ///< first convergence
+  std::optional<FirstConvergence> first_convergence;
   std::vector<std::string> excluded_parameters;  ///< left out of the decision (not excited)
   double dvl_time_offset_est_s = 0.0;    ///< total DVL time offset the filter ended with
   double dvl_time_offset_sigma_s = 0.0;  ///< sigma of its estimated part (0: not estimated)

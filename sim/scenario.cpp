@@ -198,6 +198,10 @@ void read_dvl(Section s, DvlOptions& o) {
   s.nonneg("tilt_loss_threshold_deg", o.tilt_loss_threshold_rad, kDeg);
   s.nonneg("tilt_loss_probability", o.tilt_loss_probability);
   s.nonneg("water_depth_m", o.water_depth_m);
+  s.num("clock_offset_s", o.clock_offset_s);
+  s.nonneg("transmission_delay_s", o.transmission_delay_s);
+  if (std::abs(o.clock_offset_s) > 86400.0) s.fail("clock_offset_s", "must be within +-1 day");
+  if (o.transmission_delay_s > o.latency_s) s.fail("transmission_delay_s", "must be <= latency_s (a part of it)");
   if (o.water_depth_m > 11000.0) s.fail("water_depth_m", "must be <= 11000 m (the deepest ocean)");
   // The filter applies measurements up to 1.5 s old (nav::NavigatorConfig::max_latency_s).
   if (o.latency_s + 3.0 * o.latency_jitter_s > 1.5) s.fail("latency_s", "latency_s + 3 latency_jitter_s must be <= 1.5 s");

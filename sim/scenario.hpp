@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "nav/config.hpp"
 #include "sim/aiding_models.hpp"
 #include "sim/builtin_trajectories.hpp"
 #include "sim/imu_model.hpp"
@@ -46,7 +47,7 @@ struct MonteCarloOptions {
 struct FilterOptions {
   double dvl_time_offset_s = 0.0;         ///< known DVL latency (nav::DvlSpec::time_offset_s)
   bool estimate_dvl_time_offset = true;   ///< the unknown part as a filter state
-  double dvl_time_offset_sigma_s = 0.05;  ///< its prior sigma
+  double dvl_time_offset_sigma_s = nav::DvlSpec{}.time_offset_sigma_s;  ///< its prior sigma (the core's default)
   /// The DVL's correlated errors as the filter is told them. Negative: the simulated [dvl]
   /// values (a datasheet's figures are what both know); 0: not modelled.
   double dvl_bias_sigma_mps = -1.0;
@@ -54,7 +55,9 @@ struct FilterOptions {
   double dvl_latency_jitter_s = -1.0;
   double dvl_ping_duration_s = -1.0;
   /// Lever-arm survey accuracy per axis (1 sigma); the error itself ([dvl] lever_arm_error_m) is unknown to it.
-  double dvl_lever_arm_sigma_m = 0.0;
+  /// Default: the core's (a tape-measured 5 cm), so a scenario that says nothing is not told a
+  /// perfect survey; default.toml sets 0 for the paper's filter.
+  double dvl_lever_arm_sigma_m = nav::DvlSpec{}.lever_arm_sigma_m;
   bool estimate_dvl_lever_arm = false;  ///< estimate it (true) or hold it as consider states
 };
 

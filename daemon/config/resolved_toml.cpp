@@ -56,6 +56,7 @@ void write_calibration(TomlWriter& w, const nav::NavigatorConfig& nav) {
   w.key("insufficient_excitation_ratio", c.insufficient_excitation_ratio);
   w.key("gnss_reacquire_distrust_s", c.gnss_reacquire_distrust_s);
   w.key("aiding_gap_s", c.aiding_gap_s);
+  w.key("target_drift_percent_dt", c.target_drift_percent_dt);
   w.key("min_satellites", std::int64_t{c.min_satellites});
   w.key("max_hdop", c.max_hdop);
   w.key("misalignment_random_walk_deg_per_sqrt_h",
@@ -207,6 +208,16 @@ void write_sensor(TomlWriter& w, const SensorOptions& s, const nav::NavigatorCon
       w.key("min_altitude_m", s.dvl.min_altitude_m);
       w.key("transport_latency_s", s.dvl.transport_latency_s);
       w.key("max_speed_mps", nav.dvl.max_speed_mps);
+      w.key("estimate_time_offset", nav.dvl.estimate_time_offset);
+      w.key("time_offset_sigma_s", nav.dvl.time_offset_sigma_s);
+      w.key("time_offset_jitter_s", nav.dvl.time_offset_jitter_s);
+      w.key("ping_duration_s", nav.dvl.ping_duration_s);
+      w.key("bias_sigma_mps", nav.dvl.bias_sigma_mps);
+      w.key("bias_tau_s", nav.dvl.bias_tau_s);
+      w.key("scale_drift_sigma", nav.dvl.scale_drift_sigma);
+      w.key("scale_drift_tau_s", nav.dvl.scale_drift_tau_s);
+      w.key("lever_arm_sigma_m", nav.dvl.lever_arm_sigma_m);
+      w.key("estimate_lever_arm", nav.dvl.estimate_lever_arm);
       break;
     case SensorKind::depth:
       w.table("sensor.noise");

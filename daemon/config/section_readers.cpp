@@ -72,6 +72,7 @@ void read_calibration(TableReader t, nav::NavigatorConfig& nav) {
   t.real("aiding_gap_s", c.aiding_gap_s, Range::positive());
   t.integer("min_satellites", c.min_satellites, 0, 64);
   t.real("max_hdop", c.max_hdop, Range::positive());
+  t.real("target_drift_percent_dt", c.target_drift_percent_dt, Range::closed(0.0, 100.0));
   // Random walk on the calibration states: PSD = value^2 (nav/error_model.cpp).
   t.real("misalignment_random_walk_deg_per_sqrt_h", nav.dvl_misalignment_process_radps, Range::non_negative(),
          kDeg * kPerSqrtHourToPerSqrtSecond);

@@ -158,6 +158,19 @@ void read_dvl(TableReader t, SensorOptions& s, SensorNavParts& n) {
   t.real("min_altitude_m", s.dvl.min_altitude_m, Range::non_negative());
   t.real("transport_latency_s", s.dvl.transport_latency_s, Range::closed(0.0, kMaxLatencyS));
   t.real("max_speed_mps", n.dvl.max_speed_mps, Range::positive());
+  // The filter's model of the DVL's errors (nav::DvlSpec, named as the core names them).
+  t.boolean("estimate_time_offset", n.dvl.estimate_time_offset);
+  t.real("time_offset_sigma_s", n.dvl.time_offset_sigma_s, Range::above(0.0, 1.0));
+  t.real("time_offset_jitter_s", n.dvl.time_offset_jitter_s, Range::closed(0.0, 1.0));
+  t.real("ping_duration_s", n.dvl.ping_duration_s, Range::closed(0.0, 2.0));
+  t.real("bias_sigma_mps", n.dvl.bias_sigma_mps, Range::closed(0.0, 1.0));
+  t.real("bias_tau_s", n.dvl.bias_tau_s, Range::positive());
+  t.real("scale_drift_sigma", n.dvl.scale_drift_sigma, Range::closed(0.0, 0.1));
+  t.real("scale_drift_tau_s", n.dvl.scale_drift_tau_s, Range::positive());
+  t.real("lever_arm_sigma_m", n.dvl.lever_arm_sigma_m, Range::closed(0.0, 1.0));
+  t.boolean("estimate_lever_arm", n.dvl.estimate_lever_arm);
+  if (n.dvl.estimate_lever_arm && !(n.dvl.lever_arm_sigma_m > 0.0))
+    t.error("estimate_lever_arm", "needs lever_arm_sigma_m > 0 (the survey accuracy is the estimate's prior)");
   t.finish();
 }
 

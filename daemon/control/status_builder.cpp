@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "daemon/bridge/bridge_reject.hpp"
 #include "daemon/control/units.hpp"
 #include "daemon/control/utc_text.hpp"
 #include "daemon/control/warnings.hpp"
@@ -72,7 +73,8 @@ protocol::SensorStatus sensor(const SensorHealth& h) {
   s.messages = h.messages;
   s.bytes = h.bytes;
   s.reopens = h.reopens;
-  s.rejects = h.rejects;
+  // Refused data apart from good data navd had no use for (course at zero speed while moored).
+  for (const auto& [reason, n] : h.rejects) (is_not_used(reason) ? s.not_used : s.rejects).emplace_back(reason, n);
   s.queue_overflows = h.queue_overflows;
   if (h.kind == SensorKind::dvl) {
     s.altitude_m = h.altitude_m >= 0.0 && std::isfinite(h.altitude_m) ? h.altitude_m : -1.0;
@@ -184,6 +186,7 @@ protocol::CalibrationInfo build_calibration(const nav::CalibrationStatus& cal, c
   c.started_t_s = cal.generation == 0 && cal.mode == nav::CalibrationMode::Navigate ? kUnknown : cal.started.s();
   c.progress = cal.progress;
   c.convergence_time_s = cal.convergence_time_s;
+  if (cal.predicted_drift_percent_dt >= 0.0) c.predicted_drift_percent_dt = cal.predicted_drift_percent_dt;
   c.generation = cal.generation;
   c.weakest = protocol::kParameterNames[static_cast<std::size_t>(std::clamp(cal.weakest, 0, 3))];
   c.instruction = {nav::code_name(cal.instruction_code), nav::to_string(cal.instruction_code)};
@@ -230,6 +233,7 @@ protocol::Status build_status(const NavSnapshot& snap, const DaemonHealth& healt
   s.recording = {health.recording.active, health.recording.file, health.recording.bytes, health.recording.records,
                  health.recording.dropped};
   s.counters = counters(snap);
+  s.counters.reply_overflows = health.reply_overflows;
   s.warnings = derive_warnings(snap, health);
   return s;
 }

@@ -14,5 +14,10 @@ add_library(sim_emulate STATIC
   emulator.cpp
   emulate_command.cpp
 )
-target_include_directories(sim_emulate PUBLIC ${PROJECT_SOURCE_DIR})
+target_include_directories(sim_emulate PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# The default vehicle, compiled in from the shipped scenario (re-configured when it changes).
+set(NAVSIM_REALISTIC_SCENARIO ${PROJECT_SOURCE_DIR}/config/sim/realistic.toml)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${NAVSIM_REALISTIC_SCENARIO})
+file(READ ${NAVSIM_REALISTIC_SCENARIO} NAVSIM_REALISTIC_TOML)
+configure_file(realistic_vehicle.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/sim/emulate/realistic_vehicle.hpp @ONLY)
 target_link_libraries(sim_emulate PUBLIC sim CLI11::CLI11 PRIVATE nlohmann_json::nlohmann_json util navd_warnings)

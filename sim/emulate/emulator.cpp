@@ -9,6 +9,7 @@
 #include <array>
 #include <atomic>
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -24,6 +25,7 @@
 #include "sim/emulate/playlist.hpp"
 #include "sim/emulate/pps_sender.hpp"
 #include "sim/emulate/pty_port.hpp"
+#include "sim/emulate/realistic_vehicle.hpp"
 #include "sim/emulate/truth_files.hpp"
 #include "sim/wire_messages.hpp"
 #include "sim/sensor_streams.hpp"
@@ -108,7 +110,9 @@ int run_emulator(const EmulateOptions& opt) {
   validate(opt);
   g_stop.store(false);
   install_signal_handlers();
-  const Scenario sc = build_scenario(opt.scenario);
+  // Without --scenario: the realistic vehicle (a real vehicle's errors, navd told what a user knows).
+  const std::string realistic = kRealisticVehicleToml;
+  const Scenario sc = build_scenario(opt.scenario, &realistic, kRealisticVehicleName);
   const std::string dir = make_run_dir(opt.run_dir);
   const std::int64_t utc_start_ns = kDefaultWireUtcStartNs;
 
@@ -159,6 +163,8 @@ int run_emulator(const EmulateOptions& opt) {
   std::int64_t lock_lost_from_ns = -1, lock_lost_until_ns = -1;  // control: DVL bottom lock lost
   unsigned dvl_restart_failures = 0;
   const double dvl_period_ms = sc.dvl.rate_hz > 0.0 ? 1000.0 / sc.dvl.rate_hz : 0.0;
+  const std::int64_t dvl_clock_offset_ns = std::llround(sc.dvl.clock_offset_s * 1e9);
+  const std::int64_t dvl_processing_ns = std::llround((sc.dvl.latency_s - sc.dvl.transmission_delay_s) * 1e9);
 
   auto emit = [&](const Transmission& e) {
     const std::size_t i = e.index;
@@ -180,7 +186,10 @@ int run_emulator(const EmulateOptions& opt) {
           d.v_d_mps.setZero();
           d.altitude_m = -1.0;
         }
-        dvl.broadcast(dvl_report(d, sc.dvl, utc_start_ns + ping, utc_start_ns + st.dvl[i].t_valid.ns, since_ms));
+        // On the DVL's own clock: time of validity at the ping, time of transmission its nominal
+        // processing time later; the transfer after it and the latency's jitter are not in them.
+        const std::int64_t tov_ns = utc_start_ns + ping + dvl_clock_offset_ns;
+        dvl.broadcast(dvl_report(d, sc.dvl, tov_ns, tov_ns + dvl_processing_ns, since_ms));
         break;
       }
       case Channel::depth: depth.write(depth_sentence(st.depth[i])); break;

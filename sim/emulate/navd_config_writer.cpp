@@ -7,6 +7,7 @@
 #include <cstdio>
 
 #include "drivers/depth/pressure_depth.hpp"
+#include "sim/run.hpp"
 
 namespace sim::emulate {
 
@@ -45,6 +46,27 @@ void serial_transport(Toml& t, const std::string& device, unsigned baud) {
   t.kv("device", toml_string(device));
   t.kv_int("baud", baud);
   t.line();
+}
+
+/// The DVL error model navd's filter is told: the same figures navsim run tells its filter
+/// (sim::navigator_config: the datasheet's, a survey accuracy, never the errors themselves).
+void write_dvl_error_model(Toml& t, const Scenario& sc, double time_scale) {
+  const nav::DvlSpec d = navigator_config(sc).dvl;
+  // A DVL whose time of validity navd cannot trust is timed by its receive stamp, which moves
+  // with the emulator's and navd's scheduling on the scaled clock (kWallJitterS x time_scale).
+  constexpr double kClockAgreementS = 0.5;  // navd.toml [sensor.dvl] clock_agreement_s default
+  const bool tov_trusted = std::abs(sc.dvl.clock_offset_s) < kClockAgreementS;
+  const double wall_jitter_s = tov_trusted ? 0.0 : kWallJitterS * std::max(1.0, time_scale);
+  t.kv("estimate_time_offset", d.estimate_time_offset);
+  t.kv("time_offset_sigma_s", d.time_offset_sigma_s);
+  t.kv("time_offset_jitter_s", std::min(std::hypot(d.time_offset_jitter_s, wall_jitter_s), 1.0));
+  t.kv("ping_duration_s", d.ping_duration_s);
+  t.kv("bias_sigma_mps", d.bias_sigma_mps);
+  t.kv("bias_tau_s", d.bias_tau_s);
+  t.kv("scale_drift_sigma", d.scale_drift_sigma);
+  t.kv("scale_drift_tau_s", d.scale_drift_tau_s);
+  t.kv("lever_arm_sigma_m", d.lever_arm_sigma_m);
+  t.kv("estimate_lever_arm", d.estimate_lever_arm);
 }
 
 }  // namespace
@@ -136,7 +158,9 @@ std::string navd_config_toml(const Scenario& sc, const NavdConfigInputs& in) {
   t.kv("enabled", sc.dvl.enabled);
   t.kv("lever_arm_m", triple(sc.dvl.lever_b_m));
   t.kv("mounting_rpy_deg", std::string("[0.0, 0.0, 0.0]"));
-  t.kv("latency_s", std::min(sc.dvl.latency_s, 5.0));
+  // What a user knows: the roughly measured latency navsim run's filter is told (used only when
+  // the report carries no time of its own), never the simulated truth.
+  t.kv("latency_s", std::clamp(sc.filter.dvl_time_offset_s, 0.0, 5.0));
   t.kv("stale_timeout_s", std::clamp(3.0 / sc.dvl.rate_hz, 2.0, 3600.0));
   t.line();
   t.line("[sensor.transport]");
@@ -150,7 +174,9 @@ std::string navd_config_toml(const Scenario& sc, const NavdConfigInputs& in) {
   t.line();
   t.line("[sensor.dvl]");
   t.kv("use_covariance", true);
-  t.kv("time_of_validity", "auto");
+  t.kv("time_of_validity", "auto");  // trusted only while the DVL's clock agrees with UTC
+  t.kv("transport_latency_s", 0.0);  // the transfer after time_of_transmission: not known to the user
+  write_dvl_error_model(t, sc, in.time_scale);
   t.line();
 
   const drivers::depth::DepthConfig depth{};  // the pressures' conversion (sim/wire_export.hpp wire_depth_config)

@@ -187,11 +187,12 @@ class ServerFixture {
   }
   /// Waits (bounded) until pred holds on the io thread; false if it never did.
   bool wait_until(const std::function<bool(const ControlServer&)>& pred) {
-    for (int i = 0; i < 2000; ++i) {
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    while (std::chrono::steady_clock::now() < deadline) {
       if (run_on_io([&] { return pred(*server); })) return true;
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
     }
-    return false;
+    return run_on_io([&] { return pred(*server); });
   }
   std::string socket_path() const { return server->options().socket_path; }
 

@@ -45,9 +45,8 @@ TEST(E2eAlignment, MooredInWavesGyrocompassesAndNavigates) {
   ASSERT_TRUE(st && st->value("mode", "") == "navigating") << (st ? st->dump() : "no status") << sys.logs();
   expect_consistent_with_truth(sys, *st);
   // A while later, in motion on the trajectory, still consistent.
-  std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<int>(60.0 / kSpeed * 1000)));
-  const auto later = sys.status();
-  ASSERT_TRUE(later) << sys.logs();
+  const auto later = status_after(sys, *st, 60.0);
+  ASSERT_TRUE(later) << "no status 60 simulated s later" << sys.logs();
   NAVD_E2E_SKIP_IF_IMU_GAP(*st, *later);
   EXPECT_EQ(later->value("mode", ""), "navigating");
   expect_consistent_with_truth(sys, *later);
@@ -59,9 +58,8 @@ TEST(E2eAlignment, InMotionFromGnssAndNavigates) {
   const auto st = sys.wait_mode({"navigating"}, std::chrono::milliseconds(static_cast<int>(900.0 / kSpeed * 1000)));
   ASSERT_TRUE(st && st->value("mode", "") == "navigating") << (st ? st->dump() : "no status") << sys.logs();
   expect_consistent_with_truth(sys, *st);
-  std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<int>(60.0 / kSpeed * 1000)));
-  const auto later = sys.status();
-  ASSERT_TRUE(later) << sys.logs();
+  const auto later = status_after(sys, *st, 60.0);
+  ASSERT_TRUE(later) << "no status 60 simulated s later" << sys.logs();
   NAVD_E2E_SKIP_IF_IMU_GAP(*st, *later);
   EXPECT_EQ(later->value("mode", ""), "navigating");
   expect_consistent_with_truth(sys, *later);

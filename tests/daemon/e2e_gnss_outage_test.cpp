@@ -59,7 +59,8 @@ TEST(E2eGnssOutage, DeadReckonsWithQuality6AndRecovers) {
   // 20 s into the outage (past navd's GNSS stale timeout) and 100 s into it.
   const auto early = wait_truth_time(sys, kOutageStartS + 20.0);
   ASSERT_TRUE(early) << sys.logs();
-  const std::string during = read_tcp(port, 1500ms);
+  const auto gga_and_rmc = [](const std::string& t) { return count_sentences(t, "GGA") >= 3 && count_sentences(t, "RMC") >= 3; };
+  const std::string during = read_tcp_until(port, gga_and_rmc);
   EXPECT_EQ(last_field(during, "GGA", 6), "6") << during.substr(0, 2000);
   EXPECT_EQ(last_field(during, "RMC", 12), "E") << during.substr(0, 2000);
   const auto late = wait_truth_time(sys, kOutageStartS + 100.0);
@@ -74,7 +75,7 @@ TEST(E2eGnssOutage, DeadReckonsWithQuality6AndRecovers) {
   const auto again = sys.wait_mode({"navigating"}, 30s);
   ASSERT_TRUE(again && again->value("mode", "") == "navigating") << sys.logs();
   NAVD_E2E_SKIP_IF_IMU_GAP(*nav, *again);
-  const std::string after = read_tcp(port, 1500ms);
+  const std::string after = read_tcp_until(port, gga_and_rmc);
   EXPECT_EQ(last_field(after, "GGA", 6), "1") << after.substr(0, 2000);
   EXPECT_EQ(last_field(after, "RMC", 12), "A") << after.substr(0, 2000);
   const auto err = horizontal_error_m(sys, *again);

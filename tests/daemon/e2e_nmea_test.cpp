@@ -54,7 +54,9 @@ TEST(E2eNmea, EverySentenceFramedAndGpsdecodeReadsTheCapture) {
   ASSERT_TRUE(st && st->value("mode", "") == "navigating") << sys.logs();
   const int port = sys.nmea_port();
   ASSERT_GT(port, 0);
-  const std::string text = read_tcp(port, 3s);  // 30 simulated seconds
+  // Enough to see every sentence type several times (about 30 simulated seconds).
+  const std::string text =
+      read_tcp_until(port, [](const std::string& t) { return complete_lines(t).size() > 40 && count_sentences(t, "GGA") > 8; });
   const auto lines = complete_lines(text);
   ASSERT_GT(lines.size(), 20u) << text;
   std::string for_gpsdecode;

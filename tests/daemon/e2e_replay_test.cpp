@@ -55,8 +55,9 @@ TEST(E2eReplay, ReplayReproducesTheLiveCalibrationAndNmeaToTheLastByte) {
   const std::string accept = navctl(sys, "calibration accept");
   // A few more simulated seconds with the new calibration in use, then a clean stop (the
   // recorder flushes and closes its file).
-  std::this_thread::sleep_for(std::chrono::milliseconds(static_cast<int>(20.0 / kSpeed * 1000)));
-  const auto before_stop = sys.status();
+  const auto accepted_at = sys.status();
+  ASSERT_TRUE(accepted_at) << sys.logs();
+  const auto before_stop = status_after(sys, *accepted_at, 20.0);
   ASSERT_TRUE(before_stop) << sys.logs();
   sys.navd().signal(SIGTERM);
   ASSERT_TRUE(sys.navd().wait_exit(std::chrono::seconds(10))) << sys.logs();

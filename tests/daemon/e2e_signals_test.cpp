@@ -34,16 +34,18 @@ TEST(E2eSignals, SighupReopensOutputsNavigationUndisturbed) {
   ASSERT_TRUE(before && before->value("mode", "") == "navigating") << sys.logs();
   const int port = sys.nmea_port();
   ASSERT_GT(port, 0);
-  EXPECT_NE(read_tcp(port, 1500ms).find("GGA"), std::string::npos);
+  const auto has_gga = [](const std::string& t) { return count_sentences(t, "GGA") >= 1; };
+  EXPECT_TRUE(has_gga(read_tcp_until(port, has_gga)));
   sys.navd().signal(SIGHUP);
-  // A new client after the reopen is served again (the listener may take a moment to rebind).
+  // A new client after the reopen is served again (the listener may take a moment to rebind:
+  // a refused connection reads nothing and is tried again).
   std::string after_text;
   poll_until(
       [&] {
-        after_text = read_tcp(port, 1500ms);
-        return after_text.find("GGA") != std::string::npos;
+        after_text = read_tcp_until(port, has_gga, 20s);
+        return has_gga(after_text);
       },
-      20s);
+      60s);
   EXPECT_NE(after_text.find("GGA"), std::string::npos) << sys.logs();
   // navd's mode flickers to free_inertial for a second now and then on a loaded machine (see
   // the e2e report), so "still navigating" is: navigating again within 30 s.

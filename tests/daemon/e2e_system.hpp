@@ -279,6 +279,57 @@ inline std::string read_tcp(int port, std::chrono::milliseconds wall) {
   return text;
 }
 
+/// The first status at least `sim_s` simulated seconds (by its UTC) after `from`: the vehicle's
+/// time, not the test's wall clock, says when "a while later" is reached.
+inline std::optional<json> status_after(System& sys, const json& from, double sim_s,
+                                        std::chrono::milliseconds deadline = 120s) {
+  const std::optional<double> t0 = utc_to_truth_s(from.value("utc", ""));
+  std::optional<json> last;
+  if (!t0) return std::nullopt;
+  poll_until(
+      [&] {
+        last = sys.status();
+        const std::optional<double> t = last ? utc_to_truth_s(last->value("utc", "")) : std::nullopt;
+        return t && *t >= *t0 + sim_s;
+      },
+      deadline);
+  const std::optional<double> t = last ? utc_to_truth_s(last->value("utc", "")) : std::nullopt;
+  if (!t || *t < *t0 + sim_s) return std::nullopt;
+  return last;
+}
+
+/// Reads 127.0.0.1:port until `done(text so far)` holds, the server closes or `deadline` passes
+/// (generous: a slow machine only takes longer, so the outcome never depends on its load).
+inline std::string read_tcp_until(int port, const std::function<bool(const std::string&)>& done,
+                                  std::chrono::milliseconds deadline = 60s) {
+  const int s = connect_loopback(port);
+  std::string text;
+  if (s >= 0) {
+    const auto end = std::chrono::steady_clock::now() + deadline;
+    while (!done(text) && std::chrono::steady_clock::now() < end) {
+      pollfd p{s, POLLIN, 0};
+      if (poll(&p, 1, 100) <= 0) continue;
+      char buf[4096];
+      const ssize_t n = read(s, buf, sizeof buf);
+      if (n <= 0) break;
+      text.append(buf, static_cast<std::size_t>(n));
+    }
+    close(s);
+  }
+  return text;
+}
+
+/// Complete NMEA sentences ("$GPGGA,...\r\n") of the three-letter `type` in text.
+inline int count_sentences(const std::string& text, const std::string& type) {
+  int n = 0;
+  for (std::size_t at = text.find('$'); at != std::string::npos; at = text.find('$', at + 1)) {
+    const std::size_t end = text.find("\r\n", at);
+    if (end == std::string::npos) break;
+    if (text.compare(at + 3, 3, type) == 0) ++n;
+  }
+  return n;
+}
+
 /// Reads 127.0.0.1:port into `text` on a thread until stop() (or the server closes).
 class TcpCapture {
  public:

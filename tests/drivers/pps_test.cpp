@@ -35,7 +35,7 @@ TEST(PulseReader, DeliversNewEdgesAndDropsDuplicates) {
   auto reader = std::make_shared<PulseReader>(io, std::move(src), [&](const PulseEdge& e) { got.push_back(e); });
   reader->start();
   for (std::uint64_t s : {1, 2, 2, 3, 1, 4}) raw->inject(static_cast<std::int64_t>(s) * 1'000'000'000, s);
-  ASSERT_TRUE(run_until(io, [&] { return got.size() >= 4; }, 2s));
+  ASSERT_TRUE(run_until(io, [&] { return got.size() >= 4; }, 30s));
   io.run_for(20ms);
   ASSERT_EQ(got.size(), 4u);
   for (std::size_t i = 0; i < got.size(); ++i) {
@@ -61,7 +61,7 @@ TEST(PulseReader, EdgesFromAnotherThreadArrive) {
       std::this_thread::sleep_for(2ms);
     }
   });
-  const bool ok = run_until(io, [&] { return got.size() >= 10; }, 3s);
+  const bool ok = run_until(io, [&] { return got.size() >= 10; }, 30s);
   pulser.join();
   reader->stop();
   EXPECT_TRUE(ok);
@@ -80,9 +80,9 @@ TEST(PulseReader, RecoversAfterReadErrorAndLogs) {
   reader->start();
   raw->fail_next_read(EIO);
   raw->inject(1, 1);
-  ASSERT_TRUE(run_until(io, [&] { return reader->stats().errors >= 1; }, 2s));
+  ASSERT_TRUE(run_until(io, [&] { return reader->stats().errors >= 1; }, 30s));
   raw->inject(2, 2);
-  ASSERT_TRUE(run_until(io, [&] { return got.size() >= 2; }, 2s));
+  ASSERT_TRUE(run_until(io, [&] { return got.size() >= 2; }, 30s));
   ASSERT_FALSE(logs.empty());
   EXPECT_NE(logs.front().find("read"), std::string::npos);
   reader->stop();

@@ -116,14 +116,18 @@ TEST(SerialTransport, OddChunksArriveIntactWithMonotonicStamps) {
   port->start();
   ASSERT_TRUE(port->is_open()) << (c.logs.empty() ? "" : c.logs.back());
   const auto bytes = kvh_stream(100, 300);
+  std::atomic<bool> received{false};
   std::thread writer([&] {
     const int fd = transport_test::open_raw(pty.b());
     if (fd < 0) return;
     write_odd_chunks(fd, bytes);
-    std::this_thread::sleep_for(200ms);  // let socat drain before close
+    // Kept open until everything arrived: a close before socat drained would lose the tail.
+    const auto deadline = std::chrono::steady_clock::now() + 30s;
+    while (!received.load() && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(5ms);
     close(fd);
   });
-  const bool got = run_until(io, [&] { return c.sink.samples.size() >= 300; }, 10s);
+  const bool got = run_until(io, [&] { return c.sink.samples.size() >= 300; }, 30s);
+  received = true;
   writer.join();
   port->stop();
   io.restart();
@@ -161,7 +165,7 @@ TEST(SerialPortOpener, RetriesAfterTheBackoffUnlessStopped) {
   bool retried = false;
   opener.close_and_retry([&] { retried = true; });
   EXPECT_FALSE(opener.is_open());
-  run_until(io, [&] { return retried; }, 2s);
+  run_until(io, [&] { return retried; }, 30s);
   EXPECT_TRUE(retried);
   EXPECT_FALSE(opener.open().has_value());
   EXPECT_TRUE(opener.is_open());
@@ -181,7 +185,7 @@ TEST(SerialTransport, MissingDeviceIsRetriedNotFatal) {
                                                 c.hooks());
   port->start();
   EXPECT_FALSE(port->is_open());
-  run_until(io, [&] { return port->stats().failures >= 4; }, 2s);
+  run_until(io, [&] { return port->stats().failures >= 4; }, 30s);
   EXPECT_GE(port->stats().failures, 4u);
   ASSERT_FALSE(c.logs.empty());
   EXPECT_NE(c.logs.front().find("/dev/navd-no-such-tty"), std::string::npos);
@@ -204,19 +208,19 @@ TEST(SerialTransport, SurvivesFarEndClosingAndReopening) {
     const int fd = transport_test::open_raw(lb);
     ASSERT_GE(fd, 0);
     write_odd_chunks(fd, kvh_stream(0, 50));
-    ASSERT_TRUE(run_until(io, [&] { return c.sink.samples.size() >= 50; }, 5s));
+    ASSERT_TRUE(run_until(io, [&] { return c.sink.samples.size() >= 50; }, 30s));
     close(fd);
     p1.kill_now();  // the "USB adapter" goes away
-    ASSERT_TRUE(run_until(io, [&] { return port->stats().failures >= 2; }, 5s));  // read error + failed reopen
+    ASSERT_TRUE(run_until(io, [&] { return port->stats().failures >= 2; }, 30s));  // read error + failed reopen
     EXPECT_FALSE(port->is_open());
   }
   transport_test::SocatPty p2(la, lb);  // ... and comes back under the same name
   ASSERT_TRUE(p2.ok());
-  ASSERT_TRUE(run_until(io, [&] { return port->stats().opens >= 2; }, 5s)) << "did not reopen";
+  ASSERT_TRUE(run_until(io, [&] { return port->stats().opens >= 2; }, 30s)) << "did not reopen";
   const int fd = transport_test::open_raw(lb);
   ASSERT_GE(fd, 0);
   write_odd_chunks(fd, kvh_stream(50, 50));
-  const bool got = run_until(io, [&] { return c.sink.samples.size() >= 100; }, 5s);
+  const bool got = run_until(io, [&] { return c.sink.samples.size() >= 100; }, 30s);
   close(fd);
   port->stop();
   ASSERT_TRUE(got) << "received " << c.sink.samples.size();
@@ -242,7 +246,7 @@ class TcpTestServer {
     }
     acceptor_.non_blocking(true);
     asio::ip::tcp::socket s(io_);
-    const auto deadline = std::chrono::steady_clock::now() + 5s;
+    const auto deadline = std::chrono::steady_clock::now() + 30s;
     boost::system::error_code ec;
     for (;;) {
       acceptor_.accept(s, ec);
@@ -290,9 +294,9 @@ TEST(TcpClientTransport, ReconnectsWhenServerClosesAndComesBack) {
   const bool got1 = run_until(io, [&] {
     if (!sent && tcp->is_connected()) sent = tcp->send("hello\n");
     return c.sink.samples.size() >= 40 && tcp->stats().failures >= 1;
-  }, 5s);
+  }, 30s);
   phase = 1;
-  const bool got2 = got1 && run_until(io, [&] { return c.sink.samples.size() >= 80; }, 5s);
+  const bool got2 = got1 && run_until(io, [&] { return c.sink.samples.size() >= 80; }, 30s);
   tcp->stop();
   st.join();
   ASSERT_TRUE(got1) << c.sink.samples.size();
@@ -316,7 +320,7 @@ TEST(TcpClientTransport, RefusedConnectIsRetried) {
   auto tcp = std::make_shared<TcpClientTransport>(
       io, TcpClientOptions{"x", "127.0.0.1", std::to_string(port), 500ms, {5ms, 10ms}}, c.hooks());
   tcp->start();
-  EXPECT_TRUE(run_until(io, [&] { return tcp->stats().failures >= 3; }, 3s));
+  EXPECT_TRUE(run_until(io, [&] { return tcp->stats().failures >= 3; }, 30s));
   EXPECT_FALSE(tcp->is_connected());
   EXPECT_FALSE(c.logs.empty());
   tcp->stop();
@@ -347,7 +351,7 @@ TEST(UdpReceiverTransport, EachDatagramIsOneChunk) {
     sizes.push_back(n);
     i += n;
   }
-  ASSERT_TRUE(run_until(io, [&] { return chunks.size() >= sizes.size(); }, 5s));
+  ASSERT_TRUE(run_until(io, [&] { return chunks.size() >= sizes.size(); }, 30s));
   for (std::size_t k = 0; k < sizes.size(); ++k) EXPECT_EQ(chunks[k].size(), sizes[k]);
   EXPECT_EQ(c.sink.samples.size(), 20u);
   c.expect_in_order(7);
@@ -360,7 +364,7 @@ TEST(UdpReceiverTransport, BadBindAddressIsRetriedNotFatal) {
   auto udp = std::make_shared<UdpReceiverTransport>(io, UdpReceiverOptions{"udp", "not-an-address", 0, {5ms, 10ms}},
                                                     c.hooks());
   udp->start();
-  EXPECT_TRUE(run_until(io, [&] { return udp->stats().failures >= 3; }, 2s));
+  EXPECT_TRUE(run_until(io, [&] { return udp->stats().failures >= 3; }, 30s));
   EXPECT_EQ(udp->local_port(), 0);
   udp->stop();
 }
@@ -377,7 +381,7 @@ TEST(UdpReceiverTransport, InjectedClockStampsEachChunkOnce) {
   asio::ip::udp::socket tx(io, asio::ip::udp::v4());
   const asio::ip::udp::endpoint to(asio::ip::make_address("127.0.0.1"), udp->local_port());
   for (int i = 0; i < 3; ++i) tx.send_to(asio::buffer("abc", 3), to);
-  ASSERT_TRUE(run_until(io, [&] { return stamps.size() >= 3; }, 5s));
+  ASSERT_TRUE(run_until(io, [&] { return stamps.size() >= 3; }, 30s));
   EXPECT_EQ(stamps, (std::vector<MonoTimeNs>{1000, 1001, 1002}));  // one clock read per completion
   udp->stop();
 }

@@ -54,12 +54,15 @@ bool wait_until(const std::function<bool()>& pred, std::chrono::milliseconds tim
   return pred();
 }
 
-/// What arrives on fd within `wall`; stops at end-of-file or an error (*ended says which).
-std::string read_for(int fd, std::chrono::milliseconds wall, bool* ended = nullptr) {
+/// Reads fd until `done(text so far)` holds, the stream ends (end-of-file or an error: *ended
+/// says which) or `deadline` passes. The deadline is generous: only a broken emulator reaches it,
+/// a slow machine only takes longer.
+std::string read_until(int fd, const std::function<bool(const std::string&)>& done,
+                       std::chrono::milliseconds deadline = 30s, bool* ended = nullptr) {
   std::string got;
   if (ended) *ended = false;
-  const auto end = Clock::now() + wall;
-  while (Clock::now() < end) {
+  const auto end = Clock::now() + deadline;
+  while (!done(got) && Clock::now() < end) {
     pollfd p{fd, POLLIN, 0};
     if (::poll(&p, 1, 20) <= 0) continue;
     char buf[4096];
@@ -72,6 +75,18 @@ std::string read_for(int fd, std::chrono::milliseconds wall, bool* ended = nullp
     }
   }
   return got;
+}
+
+/// Reads until the first complete line.
+std::string read_line(int fd) {
+  return read_until(fd, [](const std::string& s) { return s.find('\n') != std::string::npos; });
+}
+
+/// Reads (and discards) until the stream ends; true when it did before the deadline.
+bool read_to_end(int fd) {
+  bool ended = false;
+  read_until(fd, [](const std::string&) { return false; }, 30s, &ended);
+  return ended;
 }
 
 // ---- the grammar -------------------------------------------------------------------------------
@@ -129,13 +144,11 @@ TEST(EmulatePtyPort, HangUpEndsTheReadersStreamAndReopenServesTheSameLink) {
   const int reader = open_tty(link);
   ASSERT_GE(reader, 0);
   port.write("before\n");
-  EXPECT_EQ(read_for(reader, 300ms), "before\n");
+  EXPECT_EQ(read_line(reader), "before\n");
 
   port.hang_up();
   EXPECT_FALSE(port.is_open());
-  bool ended = false;
-  read_for(reader, 2000ms, &ended);
-  EXPECT_TRUE(ended) << "the reader of a hung-up pty sees EIO or end-of-file";
+  EXPECT_TRUE(read_to_end(reader)) << "the reader of a hung-up pty sees EIO or end-of-file";
   ::close(reader);
   EXPECT_FALSE(fs::exists(fs::symlink_status(link)));
   EXPECT_LT(open_tty(link), 0);  // nothing to open while the cable is out
@@ -150,7 +163,7 @@ TEST(EmulatePtyPort, HangUpEndsTheReadersStreamAndReopenServesTheSameLink) {
   ASSERT_GE(again, 0);
   port.service();
   port.write("after\n");
-  EXPECT_EQ(read_for(again, 300ms), "after\n");  // fresh data only, nothing from the closed time
+  EXPECT_EQ(read_line(again), "after\n");  // fresh data only, nothing from the closed time
   ::close(again);
 }
 
@@ -159,16 +172,14 @@ TEST(EmulateDvlTcpServer, StopClosesClientsAndRestartListensOnTheSamePort) {
   const std::uint16_t port = server.port();
   const int client = connect_tcp(port);
   ASSERT_GE(client, 0);
-  ASSERT_TRUE(wait_until([&] { server.service(); return server.clients() == 1; }, 2s));
+  ASSERT_TRUE(wait_until([&] { server.service(); return server.clients() == 1; }, 30s));
   server.broadcast("one\n");
-  EXPECT_EQ(read_for(client, 300ms), "one\n");
+  EXPECT_EQ(read_line(client), "one\n");
 
   server.stop();
   EXPECT_FALSE(server.listening());
   EXPECT_EQ(server.clients(), 0u);
-  bool ended = false;
-  read_for(client, 2000ms, &ended);
-  EXPECT_TRUE(ended) << "the client sees the connection closed";
+  EXPECT_TRUE(read_to_end(client)) << "the client sees the connection closed";
   ::close(client);
   EXPECT_LT(connect_tcp(port), 0);  // refused while the DVL is off
   server.service();                 // harmless while stopped
@@ -179,9 +190,9 @@ TEST(EmulateDvlTcpServer, StopClosesClientsAndRestartListensOnTheSamePort) {
   EXPECT_EQ(server.restarts(), 1u);
   const int again = connect_tcp(port);
   ASSERT_GE(again, 0);
-  ASSERT_TRUE(wait_until([&] { server.service(); return server.clients() == 1; }, 2s));
+  ASSERT_TRUE(wait_until([&] { server.service(); return server.clients() == 1; }, 30s));
   server.broadcast("two\n");
-  EXPECT_EQ(read_for(again, 300ms), "two\n");
+  EXPECT_EQ(read_line(again), "two\n");
   ::close(again);
 }
 
@@ -244,23 +255,47 @@ class EmulateFaultProcess : public ::testing::Test {
   std::uint16_t dvl_port_ = 0;
 };
 
-TEST_F(EmulateFaultProcess, LockLossReportsInvalidVelocityThenValidAgain) {
-  const int dvl = connect_tcp(dvl_port_);
-  ASSERT_GE(dvl, 0);
-  read_for(dvl, 500ms);  // playing
-  command("lock-loss dvl 4");  // 4 simulated s = 0.4 s wall: 8 reports at 2 Hz
-  const std::string text = read_for(dvl, 2500ms);  // 25 simulated s: before, during and after
-  ::close(dvl);
-  drivers::dvl::WlJsonParser wp;
+/// Validity and speed of every Water Linked velocity report in `text`.
+struct VelocityReports {
   std::vector<bool> valid;
-  std::vector<double> speed;
+  std::vector<double> speed_mps;
+  std::vector<double> t_s;  ///< time of validity (the emulator's simulated time)
+};
+VelocityReports velocity_reports(const std::string& text) {
+  VelocityReports r;
+  drivers::dvl::WlJsonParser wp;
   const std::vector<std::uint8_t> bytes(text.begin(), text.end());
   wp.feed({bytes, 0}, [&](const drivers::dvl::WlMessage& m, std::string_view) {
     if (const auto* v = std::get_if<drivers::dvl::WlVelocity>(&m)) {
-      valid.push_back(v->velocity_valid);
-      speed.push_back(std::hypot(v->velocity_mps[0], v->velocity_mps[1], v->velocity_mps[2]));
+      r.valid.push_back(v->velocity_valid);
+      r.speed_mps.push_back(std::hypot(v->velocity_mps[0], v->velocity_mps[1], v->velocity_mps[2]));
+      r.t_s.push_back(v->time_of_validity_us ? static_cast<double>(*v->time_of_validity_us) * 1e-6 : 0.0);
     }
   });
+  return r;
+}
+
+TEST_F(EmulateFaultProcess, LockLossReportsInvalidVelocityThenValidAgain) {
+  const int dvl = connect_tcp(dvl_port_);
+  ASSERT_GE(dvl, 0);
+  std::string text = read_until(dvl, [](const std::string& s) { return !velocity_reports(s).valid.empty(); });
+  ASSERT_FALSE(velocity_reports(text).valid.empty()) << "playing: " << stderr_text();
+  constexpr double kLossS = 4.0;
+  command("lock-loss dvl 4");  // 4 simulated s
+  // Until the lock is back and more than 10 valid reports followed the loss.
+  text += read_until(dvl, [&](const std::string& s) {
+    const VelocityReports r = velocity_reports(text + s);
+    std::size_t valid_after = 0;
+    bool lost = false;
+    for (bool v : r.valid) {
+      if (!v) { lost = true; valid_after = 0; }
+      else if (lost) ++valid_after;
+    }
+    return valid_after > 10;
+  }, 120s);
+  ::close(dvl);
+  const VelocityReports r = velocity_reports(text);
+  const std::vector<bool>& valid = r.valid;
   // One run of invalid reports (the lost lock), valid ones after it; the default scenario has no
   // other bottom-lock loss in these seconds.
   std::size_t first = valid.size(), last = 0, invalid = 0;
@@ -269,12 +304,16 @@ TEST_F(EmulateFaultProcess, LockLossReportsInvalidVelocityThenValidAgain) {
       first = std::min(first, i);
       last = i;
       ++invalid;
-      EXPECT_EQ(speed[i], 0.0);
+      EXPECT_EQ(r.speed_mps[i], 0.0);
     }
   ASSERT_GT(invalid, 0u) << stderr_text();
   EXPECT_EQ(last - first + 1, invalid) << "one contiguous loss";
-  EXPECT_GE(invalid, 7u);  // 4 s at 2 Hz = 8 pings, +-1 at the edges
-  EXPECT_LE(invalid, 9u);
+  // As many pings as the vehicle's DVL makes in 4 s (its period from the reports' times of
+  // validity), +-1 at the edges.
+  ASSERT_GE(r.t_s.size(), 2u);
+  const double period_s = (r.t_s.back() - r.t_s.front()) / static_cast<double>(r.t_s.size() - 1);
+  ASSERT_GT(period_s, 0.0);
+  EXPECT_NEAR(static_cast<double>(invalid), kLossS / period_s, 1.5) << "period " << period_s << " s";
   EXPECT_GT(valid.size() - 1 - last, 10u) << "valid again after it";
 }
 
@@ -282,35 +321,31 @@ TEST_F(EmulateFaultProcess, ImuPtyHangsUpAndComesBackAtTheSameLink) {
   const std::string link = dir_.path() + "/imu";
   const int reader = open_tty(link);
   ASSERT_GE(reader, 0);
-  EXPECT_FALSE(read_for(reader, 300ms).empty());
+  EXPECT_FALSE(read_until(reader, [](const std::string& s) { return !s.empty(); }).empty());
   command("close imu 20");  // 2 s wall
-  bool ended = false;
-  read_for(reader, 3000ms, &ended);
-  EXPECT_TRUE(ended) << stderr_text();
+  EXPECT_TRUE(read_to_end(reader)) << stderr_text();
   ::close(reader);
   EXPECT_FALSE(fs::exists(fs::symlink_status(link)));
-  ASSERT_TRUE(wait_until([&] { return fs::is_symlink(link); }, 10s)) << stderr_text();
+  ASSERT_TRUE(wait_until([&] { return fs::is_symlink(link); }, 60s)) << stderr_text();
   const int again = open_tty(link);
   ASSERT_GE(again, 0);
-  EXPECT_GT(read_for(again, 500ms).size(), 100u);  // 100 Hz x 10 x 0.5 s of 36-byte frames, on a loaded machine
+  // Frames flow again (more than two 36-byte KVH frames).
+  EXPECT_GT(read_until(again, [](const std::string& s) { return s.size() > 100; }).size(), 100u);
   ::close(again);
-  EXPECT_NE(stderr_text().find("back at t ="), std::string::npos);
+  EXPECT_TRUE(wait_until([&] { return stderr_text().find("back at t =") != std::string::npos; }, 30s)) << stderr_text();
 }
 
 TEST_F(EmulateFaultProcess, DvlServerStopsAndListensAgainOnItsPort) {
   const int client = connect_tcp(dvl_port_);
   ASSERT_GE(client, 0);
-  // The first report within 5 s of wall time (0.05 s at 10x when the machine is idle).
-  std::string first;
-  EXPECT_TRUE(wait_until([&] { return !(first += read_for(client, 100ms)).empty(); }, 5s)) << stderr_text();
+  EXPECT_FALSE(read_until(client, [](const std::string& s) { return !s.empty(); }).empty()) << stderr_text();
   command("close dvl 20");  // 2 s wall
-  bool ended = false;
-  read_for(client, 3000ms, &ended);
-  EXPECT_TRUE(ended) << stderr_text();
+  EXPECT_TRUE(read_to_end(client)) << stderr_text();
   ::close(client);
   int again = -1;
-  ASSERT_TRUE(wait_until([&] { return (again = connect_tcp(dvl_port_)) >= 0; }, 10s)) << stderr_text();
-  EXPECT_NE(read_for(again, 1000ms).find("\"velocity\""), std::string::npos);
+  ASSERT_TRUE(wait_until([&] { return (again = connect_tcp(dvl_port_)) >= 0; }, 60s)) << stderr_text();
+  const auto has_velocity = [](const std::string& s) { return s.find("\"velocity\"") != std::string::npos; };
+  EXPECT_TRUE(has_velocity(read_until(again, has_velocity))) << stderr_text();
   ::close(again);
 }
 

@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -120,14 +121,18 @@ bool wait_for(pid_t pid, int* status, std::chrono::seconds timeout) {
   return false;
 }
 
-/// Reads every fd for `seconds` of wall-clock time; datagram fds keep message boundaries.
-std::map<int, std::vector<Bytes>> capture(const std::vector<int>& fds, double seconds) {
-  std::map<int, std::vector<Bytes>> got;
-  const auto end = Clock::now() + std::chrono::milliseconds(static_cast<int>(seconds * 1000));
+using Captured = std::map<int, std::vector<Bytes>>;
+
+/// Reads every fd until `done(what arrived)` holds or `deadline` passes (generous: a loaded
+/// machine only takes longer); datagram fds keep message boundaries.
+Captured capture_until(const std::vector<int>& fds, const std::function<bool(const Captured&)>& done,
+                       std::chrono::seconds deadline = std::chrono::seconds(120)) {
+  Captured got;
+  const auto end = Clock::now() + deadline;
   std::vector<pollfd> pf;
   for (int fd : fds) pf.push_back({fd, POLLIN, 0});
   Bytes buf(65536);
-  while (Clock::now() < end) {
+  while (!done(got) && Clock::now() < end) {
     if (::poll(pf.data(), pf.size(), 50) <= 0) continue;
     for (pollfd& p : pf) {
       if (!(p.revents & POLLIN)) continue;
@@ -136,6 +141,15 @@ std::map<int, std::vector<Bytes>> capture(const std::vector<int>& fds, double se
     }
   }
   return got;
+}
+
+/// Occurrences of `needle` in the bytes of `chunks`.
+std::size_t count_in(const std::vector<Bytes>& chunks, const std::string& needle) {
+  std::string all;
+  for (const Bytes& c : chunks) all.append(c.begin(), c.end());
+  std::size_t n = 0;
+  for (std::size_t at = all.find(needle); at != std::string::npos; at = all.find(needle, at + 1)) ++n;
+  return n;
 }
 
 Bytes joined(const std::vector<Bytes>& chunks) {
@@ -262,13 +276,21 @@ TEST_F(EmulateProcess, SensorsSpeakTheirProtocolsWithTheScenariosValues) {
   ASSERT_GE(depth, 0);
   ASSERT_GE(pps, 0);
   ASSERT_GE(dvl, 0);
-  const double kCaptureS = 3.0;
-  auto got = capture({imu, gnss, depth, pps, dvl}, kCaptureS);
+  // 60 simulated seconds, counted by the emulator's own pulses (one datagram per second), plus
+  // the last DVL report of that time.
+  constexpr std::size_t kCaptureS = 60;
+  auto got = capture_until({imu, gnss, depth, pps, dvl}, [&](const Captured& c) {
+    const auto p = c.find(pps), d = c.find(dvl);
+    return p != c.end() && p->second.size() >= kCaptureS && d != c.end() && count_in(d->second, "\"velocity\"") >= 100;
+  });
   // A reconnecting DVL client is served again.
   ::close(dvl);
   const int dvl2 = connect_tcp(dvl_port);
   ASSERT_GE(dvl2, 0);
-  auto got2 = capture({dvl2}, 1.5);
+  auto got2 = capture_until({dvl2}, [&](const Captured& c) {
+    const auto d = c.find(dvl2);
+    return d != c.end() && count_in(d->second, "\n") >= 6;
+  });
   for (int fd : {imu, gnss, depth, pps, dvl2}) ::close(fd);
   const Expected& ex = expected();
 
@@ -280,11 +302,13 @@ TEST_F(EmulateProcess, SensorsSpeakTheirProtocolsWithTheScenariosValues) {
   kp.feed({joined(got[imu]), 0}, [&](const drivers::kvh::KvhMessage& m) {
     if (const auto* x = std::get_if<drivers::kvh::KvhSample>(&m)) ks.s.push_back(*x);
   });
-  // Expected count 100 Hz x 20 x 3 s = 6000; the wide band only guards against a wrong time
-  // scale (a factor of 20), not the machine's load.
-  const double expected_frames = ex.sc.imu.rate_hz * kSpeed * kCaptureS;
-  EXPECT_GT(static_cast<double>(ks.s.size()), 0.3 * expected_frames);
-  EXPECT_LT(static_cast<double>(ks.s.size()), 1.7 * expected_frames);
+  // Frames per simulated second, the seconds counted by the pulses captured alongside: the IMU
+  // keeps its rate on the emulator's time base, whatever the machine's load. The band is wide
+  // (frames queued in the pty before the pulse socket was bound count too); it guards against
+  // a wrong rate or time scale, a factor of 2 or more.
+  const double pulses = static_cast<double>(got[pps].size());
+  EXPECT_GT(static_cast<double>(ks.s.size()), 0.8 * ex.sc.imu.rate_hz * (pulses - 2.0));
+  EXPECT_LT(static_cast<double>(ks.s.size()), 1.5 * ex.sc.imu.rate_hz * (pulses + 2.0));
   EXPECT_LE(kp.counters().total_rejected(), 1u);  // the first frame may be cut by the moment we opened the port
   double sum_f = 0.0;
   for (const drivers::KvhSample& s : ks.s)
@@ -327,7 +351,7 @@ TEST_F(EmulateProcess, SensorsSpeakTheirProtocolsWithTheScenariosValues) {
         m);
   });
   EXPECT_LE(np.counters().total_rejected(), 1u);  // a sentence cut by the opening moment
-  for (const char* k : {"GGA", "RMC", "VTG", "GST", "ZDA"}) EXPECT_GE(kinds[k], 10) << k;  // 1 Hz x 20 x 3 s = 60
+  for (const char* k : {"GGA", "RMC", "VTG", "GST", "ZDA"}) EXPECT_GE(kinds[k], 10) << k;  // 1 Hz x 60 s
   EXPECT_GE(gga_compared, 10);
 
   // Depth: $PRVAT.
@@ -371,7 +395,7 @@ TEST_F(EmulateProcess, SensorsSpeakTheirProtocolsWithTheScenariosValues) {
   int reports = 0, compared = 0, reports2 = 0, compared2 = 0;
   check_dvl(joined(got[dvl]), reports, compared);
   check_dvl(joined(got2[dvl2]), reports2, compared2);
-  EXPECT_GE(reports, 20);  // 2 Hz x 20 x 3 s = 120
+  EXPECT_GE(reports, 100);  // 2 Hz x 60 s = 120
   EXPECT_EQ(compared, reports);
   EXPECT_GE(reports2, 5);
   EXPECT_EQ(compared2, reports2);

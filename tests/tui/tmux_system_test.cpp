@@ -89,7 +89,7 @@ std::optional<json> navd_history(const std::string& socket_path) {
       ::send(fd, request.data(), request.size(), MSG_NOSIGNAL) == static_cast<ssize_t>(request.size())) {
     char buf[65536];
     pollfd p{fd, POLLIN, 0};
-    while (line.find('\n') == std::string::npos && line.size() < (64u << 20) && ::poll(&p, 1, 5000) > 0) {
+    while (line.find('\n') == std::string::npos && line.size() < (64u << 20) && ::poll(&p, 1, 30000) > 0) {
       const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
       if (n <= 0) break;
       line.append(buf, static_cast<std::size_t>(n));

@@ -210,12 +210,12 @@ struct Counters {
   std::uint64_t imu_rejected = 0;
   std::uint64_t imu_queue_overflows = 0;
   std::uint64_t aiding_queue_overflows = 0;
-  std::uint64_t reply_overflows = 0;  ///< commands refused because earlier replies were not taken yet
   std::uint64_t imu_gaps = 0;
   std::uint64_t position_resets = 0;
   std::uint64_t numerical_resets = 0;
   std::uint64_t nav_steps = 0;
   double step_time_max_us = 0.0;
+  std::uint64_t reply_overflows = 0;  ///< commands refused because earlier replies were not taken yet
   bool operator==(const Counters&) const = default;
 };
 

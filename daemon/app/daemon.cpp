@@ -329,9 +329,18 @@ void Daemon::command(const protocol::Request& request, const PeerInfo& peer, Rep
   cmd.id = next_command_id_++;
   cmd.t_rx = nav::Time{time_.now()};
   cmd.body = *body;
-  if (!nav_.push_command(cmd)) {
-    done(protocol::error_reply(request.id, "navigation thread busy: command queue full, try again"));
-    return;
+  switch (nav_.push_command(cmd).result) {
+    case NavThread::CommandPush::queued: break;
+    case NavThread::CommandPush::queue_full:
+      done(protocol::error_reply(request.id, "navigation thread busy: command queue full, try again"));
+      return;
+    case NavThread::CommandPush::replies_full:
+      // Refused before it runs: executing it now could leave its reply (an accepted calibration
+      // to save) with nowhere to go.
+      log::warn("command {} refused: the replies of {} earlier commands are not taken yet", protocol::to_string(request.cmd),
+                waiting_.size());
+      done(protocol::error_reply(request.id, "navigation thread busy: earlier replies not delivered yet, try again"));
+      return;
   }
   nav_.wake();
   // Recorded, so a replay of this recording takes the same decision at the same point.
@@ -442,6 +451,7 @@ DaemonHealth Daemon::health() {
   h.store.accepted_unix_s = start_.stored.current.accepted_utc_ns.value_or(0) / 1'000'000'000LL;
   h.store.history = start_.stored.history.size();
   h.store.entries = store_entries(start_.stored);
+  h.reply_overflows = nav_.reply_overflows();
   h.warnings = daemon_warnings_;
   h.uptime_s = static_cast<double>(now - started_ns_) * 1e-9;
   h.utc_unix_ns = utc_now_ns().value_or(0);

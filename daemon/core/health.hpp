@@ -102,6 +102,8 @@ struct DaemonHealth {
   RecordingHealth recording;
   StoreHealth store;
   std::vector<std::string> warnings;  ///< plain words, for the crew
+  /// Commands refused because the replies of earlier ones were not taken yet (never executed).
+  std::uint64_t reply_overflows = 0;
   double uptime_s = 0.0;
   std::int64_t utc_unix_ns = 0;  ///< 0 while UTC is unknown
 };

@@ -17,8 +17,8 @@ NavThread::NavThread(const DaemonConfig& cfg, const nav::DvlCalibration& stored,
       warn_(std::move(warn)),
       imu_(cfg.imu_queue_capacity),
       aiding_(cfg.aiding_queue_capacity),
-      commands_(64),
-      replies_(64),
+      commands_(kCommandCapacity),
+      replies_(kCommandCapacity),
       outputs_(cfg.outputs),
       // 1024 chunks: at a 10 Hz output rate the I/O thread may stall 100 s (10 s at 10x)
       // before a sentence is lost.
@@ -58,7 +58,32 @@ bool NavThread::push_aiding(const AidingInput& in) {
   return false;
 }
 
-bool NavThread::push_command(const EngineCommand& cmd) { return commands_.try_push(cmd); }
+NavThread::CommandPush NavThread::push_command(const EngineCommand& cmd) {
+  // Every command in flight owns a slot of the reply queue, so the navigation thread can always
+  // deliver the reply of a command it executed.
+  if (commands_in_flight_ >= replies_.capacity()) {
+    ++reply_overflows_;
+    return {CommandPush::replies_full};
+  }
+  if (!commands_.try_push(cmd)) return {CommandPush::queue_full};
+  ++commands_in_flight_;
+  return {CommandPush::queued};
+}
+
+bool NavThread::pop_reply(EngineReply& out) {
+  if (!replies_.try_pop(out)) return false;
+  --commands_in_flight_;
+  return true;
+}
+
+void NavThread::deliver_replies() {
+  // The reply queue has a slot for each of them (push_command's rule); a reply that still finds
+  // it full waits here for the next turn instead of being dropped.
+  std::vector<EngineReply>& done = engine_.replies();
+  std::size_t sent = 0;
+  while (sent < done.size() && replies_.try_push(done[sent])) ++sent;
+  done.erase(done.begin(), done.begin() + static_cast<std::ptrdiff_t>(sent));
+}
 
 void NavThread::setup_realtime() {
   const RealtimeOptions& rt = cfg_.realtime;
@@ -139,9 +164,7 @@ void NavThread::run() {
       compose_outputs(imu);
       changed = true;
     }
-    for (EngineReply& r : engine_.replies())
-      if (!replies_.try_push(r)) reply_overflows_.fetch_add(1, std::memory_order_relaxed);
-    engine_.replies().clear();
+    deliver_replies();
     const auto now = clock::now();
     if (changed) publish(step_max_us);
     if (now - window_start > std::chrono::seconds(1)) {

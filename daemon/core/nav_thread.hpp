@@ -35,17 +35,29 @@ class NavThread {
   void start();
   void stop();  ///< joins
 
+  /// What became of a command handed to push_command(); true when queued.
+  struct CommandPush {
+    enum Result { queued, queue_full, replies_full } result = queued;
+    explicit operator bool() const { return result == queued; }
+  };
+
   // Producer side (the I/O thread only).
   bool push_imu(const ImuInput& in);
   bool push_aiding(const AidingInput& in);
-  bool push_command(const EngineCommand& cmd);
+  /// Queues a command for the engine. A command is taken only when its reply is sure to reach
+  /// the I/O thread: refused (replies_full, counted in reply_overflows()) while every slot of
+  /// the reply queue belongs to a command still in flight or a reply not yet popped, so an
+  /// executed command (an accepted calibration) is never left unanswered or unsaved.
+  CommandPush push_command(const EngineCommand& cmd);
   void wake() { wake_.release(); }
 
   // Consumer side (the I/O thread only).
   /// Fetches the newest snapshot if one was published since the last call.
   bool poll_snapshot() { return snapshots_.update(); }
   const NavSnapshot& snapshot() const { return snapshots_.front(); }
-  bool pop_reply(EngineReply& out) { return replies_.try_pop(out); }
+  bool pop_reply(EngineReply& out);
+  /// Commands refused because the replies not yet taken left no room for theirs.
+  std::uint64_t reply_overflows() const { return reply_overflows_; }
   /// The NMEA composed by the steps since the last call, oldest first.
   bool pop_nmea(NmeaChunk& out) { return nmea_.try_pop(out); }
   /// Chunks lost because the I/O thread did not take them in time.
@@ -67,6 +79,9 @@ class NavThread {
   void setup_realtime();
   void publish(double step_max_us);
   void compose_outputs(const ImuInput& imu);
+  void deliver_replies();
+
+  static constexpr std::size_t kCommandCapacity = 64;  // commands in flight (a pilot's, a few at a time)
 
   DaemonConfig cfg_;
   NavEngine engine_;
@@ -82,7 +97,11 @@ class NavThread {
   std::binary_semaphore wake_{0};
   std::atomic<bool> running_{false};
   std::atomic<std::uint64_t> heartbeat_{0};
-  std::atomic<std::uint64_t> imu_overflows_{0}, aiding_overflows_{0}, reply_overflows_{0}, nmea_overflows_{0};
+  std::atomic<std::uint64_t> imu_overflows_{0}, aiding_overflows_{0}, nmea_overflows_{0};
+  // I/O thread only: commands pushed and not yet answered by a popped reply (at most the reply
+  // queue's capacity), and the commands refused for want of a reply slot.
+  std::size_t commands_in_flight_ = 0;
+  std::uint64_t reply_overflows_ = 0;
   std::uint64_t seq_ = 0;
   int notify_fd_ = -1;
   std::thread thread_;

@@ -7,6 +7,7 @@
 #include <array>
 #include <concepts>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <type_traits>
@@ -22,12 +23,23 @@ namespace navd::protocol::fields_detail {
 /// Accepts any member: used only to ask whether a type has a field list.
 struct Probe {
   template <class X>
-  void operator()(const char*, X&) const {}
+  void operator()(const char*, X&&) const {}
 };
 
 }  // namespace navd::protocol::fields_detail
 
 namespace navd::protocol {
+
+/// A key that an older navd (or a recording of one) does not send: written as a number or null,
+/// read as NaN when absent or null. `v("key", absent_ok(s.member))` in a field list.
+template <class T>
+struct AbsentOk {
+  T& ref;
+};
+template <class T>
+AbsentOk<T> absent_ok(T& v) {
+  return {v};
+}
 
 /// T has a field list: fields(visit, t) is declared for it.
 template <class T>
@@ -52,6 +64,7 @@ class JsonWrite {
   void operator()(const char* k, const std::string& v) { out[k] = v; }
   void operator()(const char* k, const std::optional<std::string>& v) { out[k] = v ? nlohmann::json(*v) : nlohmann::json(); }
   void operator()(const char* k, const std::array<double, 3>& v) { out[k] = vec3_json(v); }
+  void operator()(const char* k, AbsentOk<const double> v) { out[k] = number_or_null(v.ref); }
   template <class T>
   void operator()(const char* k, const std::vector<T>& v) {
     nlohmann::json a = nlohmann::json::array();
@@ -92,6 +105,10 @@ class JsonRead {
   void operator()(const char* k, std::string& v) { r_.string(k, v); }
   void operator()(const char* k, std::optional<std::string>& v) { r_.optional_string(k, v); }
   void operator()(const char* k, std::array<double, 3>& v) { r_.vec3(k, v); }
+  void operator()(const char* k, AbsentOk<double> v) {
+    if (r_.has(k)) r_.number(k, v.ref);
+    else v.ref = std::numeric_limits<double>::quiet_NaN();
+  }
   void operator()(const char* k, std::vector<std::string>& v) {
     v.clear();
     const nlohmann::json* a = r_.array(k);

@@ -23,4 +23,13 @@ const char* to_string(BridgeReject r) {
   return "unknown";
 }
 
+bool is_not_used(std::string_view reason) {
+  for (BridgeReject r : {BridgeReject::no_fix, BridgeReject::status_void, BridgeReject::course_undefined,
+                         BridgeReject::unused_by_config, BridgeReject::water_track, BridgeReject::earth_frame,
+                         BridgeReject::not_vehicle_depth, BridgeReject::not_pressure})
+    if (reason == to_string(r)) return true;
+  // The parsers' names for well-formed messages that navd does not decode.
+  return reason == "unknown_sentence" || reason == "unsupported";
+}
+
 }  // namespace navd

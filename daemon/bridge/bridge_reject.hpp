@@ -4,6 +4,7 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
 
 namespace navd {
 
@@ -27,5 +28,12 @@ enum class BridgeReject : std::uint8_t {
 inline constexpr std::size_t kBridgeRejectCount = static_cast<std::size_t>(BridgeReject::not_pressure) + 1;
 
 const char* to_string(BridgeReject r);
+
+/// A reason that means good data navd had no use for, not data refused as bad: the message says
+/// there is nothing (no fix, status void), its value is undefined here (course at zero speed),
+/// navd does not use that kind (configuration, water track, a parser's unknown or unsupported
+/// sentence). By name, for a bridge's reasons and a parser's (drivers/common/frame_result.hpp),
+/// so the health can count the two apart (`sensors[].not_used` beside `rejects`).
+bool is_not_used(std::string_view reason);
 
 }  // namespace navd

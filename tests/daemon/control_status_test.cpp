@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Snapshot + health -> Status (units, names, warnings) and the calibration history.
 #include <cmath>
+#include <cstdio>
 
 #include <gtest/gtest.h>
 
@@ -11,6 +12,7 @@
 #include "daemon/control/warnings.hpp"
 #include "daemon/core/sensor_channel.hpp"
 #include "nav/earth.hpp"
+#include "protocol/status_json.hpp"
 
 namespace navd {
 namespace {
@@ -152,6 +154,66 @@ TEST(ControlStatusBuilder, DvlAltitudeFromTheWaterLinkedReportBytes) {
   s = status_of(1'500'000'000);
   EXPECT_EQ(s.altitude_m, -1.0);
   EXPECT_FALSE(s.bottom_lock);
+}
+
+// A moored GNSS: its RMC at zero speed has no course (course_undefined) and a GSV is a sentence
+// navd does not decode: both counted as not used, apart from the corrupted sentence it refused.
+TEST(ControlStatusBuilder, GnssDataNotUsedAreCountedApartFromRefusedData) {
+  struct Sink final : NavInputSink {
+    bool push_imu(const ImuInput&) override { return true; }
+    bool push_aiding(const AidingInput&) override { return true; }
+  } sink;
+  DaemonConfig cfg;
+  SensorOptions gnss;
+  gnss.name = "gnss";
+  gnss.kind = SensorKind::gnss;
+  gnss.protocol = Protocol::nmea;
+  UtcClock utc(cfg.clock);
+  SensorChannel ch(SensorIndex{0}, gnss, cfg, utc, sink);
+  auto sentence = [](const std::string& body) {
+    unsigned sum = 0;
+    for (char c : body) sum ^= static_cast<unsigned char>(c);
+    char cs[4];
+    std::snprintf(cs, sizeof cs, "%02X", sum);
+    return "$" + body + "*" + cs + "\r\n";
+  };
+  std::int64_t t_ns = 1'000'000'000;
+  auto feed = [&](const std::string& text) {
+    const std::vector<std::uint8_t> bytes(text.begin(), text.end());
+    ch.on_chunk(drivers::RxChunk{bytes, t_ns});
+    t_ns += 100'000'000;
+  };
+  for (int i = 0; i < 3; ++i) feed(sentence("GPRMC,12000" + std::to_string(i) + ".00,A,4330.000,N,01015.000,E,0.0,0.0,010524,,,A"));
+  feed(sentence("GPGSV,1,1,01,05,40,120,45"));
+  std::string corrupt = sentence("GPRMC,120005.00,A,4330.000,N,01015.000,E,0.0,0.0,010524,,,A");
+  corrupt[10] = '9';  // the checksum no longer matches
+  feed(corrupt);
+  DaemonHealth h = healthy();
+  h.sensors.clear();
+  SensorHealth sh;
+  ch.fill(sh, t_ns);
+  h.sensors.push_back(sh);
+  const protocol::Status st = build_status(navigating_snapshot(), h);
+  const protocol::SensorStatus& s = st.sensors.at(0);
+  auto count = [](const std::vector<std::pair<std::string, std::uint64_t>>& m, const std::string& why) {
+    std::uint64_t n = 0;
+    for (const auto& [reason, c] : m)
+      if (reason == why) n += c;
+    return n;
+  };
+  EXPECT_EQ(count(s.not_used, "course_undefined"), 3u);
+  EXPECT_EQ(count(s.not_used, "unknown_sentence"), 1u);
+  EXPECT_EQ(count(s.rejects, "course_undefined"), 0u);
+  EXPECT_EQ(count(s.rejects, "bad_checksum"), 1u);
+  for (const auto& [reason, n] : s.rejects) EXPECT_FALSE(is_not_used(reason)) << reason;
+  // The JSON carries both maps; telemetry without not_used (older navd) still reads.
+  nlohmann::json j = protocol::to_json(st);
+  EXPECT_EQ(j["sensors"][0]["not_used"]["course_undefined"], 3);
+  EXPECT_FALSE(j["sensors"][0]["rejects"].contains("course_undefined"));
+  j["sensors"][0].erase("not_used");
+  const auto back = protocol::parse_status(j);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_TRUE(back.value().sensors.at(0).not_used.empty());
 }
 
 TEST(ControlStatusBuilder, StoreEntriesAreTheNewestOfTheHistoryInDegreesAndUtc) {

@@ -7,6 +7,7 @@ if(NOT NAVD_BUILD_MANPAGES)
   return()
 endif()
 find_program(NAVD_HELP2MAN help2man REQUIRED)
+include(GNUInstallDirs)
 
 set(NAVD_MAN_DIR ${PROJECT_BINARY_DIR}/man)
 set(navd_man_pages "")

@@ -14,8 +14,10 @@ if ((${#changes[@]} != 1)); then
 fi
 echo "lintian --display-info --fail-on error,warning,info ${changes[0]}"
 set +e
+# As root (CI) lintian says so on stderr; that notice is not a tag.
 tags=$(lintian --display-info --fail-on error,warning,info "${changes[0]}" 2>&1)
 rc=$?
+tags=$(grep -v '^running with root privileges is not recommended!$' <<<"$tags" || true)
 set -e
 if ((rc != 0)) || [[ -n "$tags" ]]; then
   printf '%s\n' "$tags"

@@ -8,8 +8,9 @@
 namespace navd::tui {
 
 std::string usage() {
-  return "usage: navtui [--socket PATH] [--ascii]\n"
-         "       navtui --replay TELEMETRY.jsonl [--speed N] [--paused] [--ascii]\n"
+  // "Usage:" and "   or:" as help2man reads them (the manual page's SYNOPSIS).
+  return "Usage: navtui [--socket PATH] [--ascii]\n"
+         "   or: navtui --replay TELEMETRY.jsonl [--speed N] [--paused] [--ascii]\n"
          "  --socket PATH  navd's control socket (default $NAVD_SOCKET, else /run/navd/navd.sock)\n"
          "  --replay FILE  play a recorded telemetry stream (navctl watch --json) instead\n"
          "  --speed N      replay N times faster than recorded (default 1)\n"

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "daemon/core/nav_thread.hpp"
 
+#include <poll.h>
 #include <pthread.h>
 #include <sched.h>
 #include <sys/eventfd.h>
@@ -23,11 +24,29 @@ NavThread::NavThread(const DaemonConfig& cfg, const nav::DvlCalibration& stored,
       // 1024 chunks: at a 10 Hz output rate the I/O thread may stall 100 s (10 s at 10x)
       // before a sentence is lost.
       nmea_(cfg.outputs.empty() ? 2 : 1024),
+      wake_fd_(eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC)),
       notify_fd_(eventfd(0, EFD_NONBLOCK | EFD_CLOEXEC)) {}
 
 NavThread::~NavThread() {
   stop();
   if (notify_fd_ >= 0) close(notify_fd_);
+  if (wake_fd_ >= 0) close(wake_fd_);
+}
+
+void NavThread::wake() {
+  const std::uint64_t one = 1;
+  // EAGAIN only when the counter is at its maximum: the thread is due to wake anyway.
+  if (wake_fd_ >= 0) static_cast<void>(write(wake_fd_, &one, sizeof one));
+}
+
+void NavThread::wait_for_wake() {
+  // 50 ms at most: the loop turns (and bumps the heartbeat) even when nothing arrives. Without
+  // the eventfd (creation failed) the timeout alone paces the loop.
+  pollfd p{wake_fd_, POLLIN, 0};
+  if (poll(&p, 1, 50) > 0) {
+    std::uint64_t n = 0;
+    static_cast<void>(read(wake_fd_, &n, sizeof n));  // resets the counter: all wakes so far served
+  }
 }
 
 void NavThread::clear_notification() {
@@ -42,7 +61,7 @@ void NavThread::start() {
 
 void NavThread::stop() {
   if (!running_.exchange(false)) return;
-  wake_.release();
+  wake();
   if (thread_.joinable()) thread_.join();
 }
 
@@ -146,7 +165,7 @@ void NavThread::run() {
   EngineCommand cmd;
   publish(0.0);
   while (running_.load(std::memory_order_acquire)) {
-    (void)wake_.try_acquire_for(std::chrono::milliseconds(50));
+    wait_for_wake();
     heartbeat_.fetch_add(1, std::memory_order_relaxed);
     bool changed = false;
     while (commands_.try_pop(cmd)) { engine_.on_command(cmd); changed = true; }

@@ -11,7 +11,6 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
-#include <semaphore>
 #include <string>
 #include <thread>
 
@@ -49,7 +48,9 @@ class NavThread {
   /// the reply queue belongs to a command still in flight or a reply not yet popped, so an
   /// executed command (an accepted calibration) is never left unanswered or unsaved.
   CommandPush push_command(const EngineCommand& cmd);
-  void wake() { wake_.release(); }
+  /// Wakes the navigation thread (after a push). Any number of calls before it wakes count as
+  /// one: an eventfd counter, which a non-blocking write saturates instead of overflowing.
+  void wake();
 
   // Consumer side (the I/O thread only).
   /// Fetches the newest snapshot if one was published since the last call.
@@ -80,6 +81,7 @@ class NavThread {
   void publish(double step_max_us);
   void compose_outputs(const ImuInput& imu);
   void deliver_replies();
+  void wait_for_wake();
 
   static constexpr std::size_t kCommandCapacity = 64;  // commands in flight (a pilot's, a few at a time)
 
@@ -94,7 +96,7 @@ class NavThread {
   SpscQueue<NmeaChunk> nmea_;
   NavSnapshot step_snapshot_;  // what the composers see after each step
   TripleBuffer<NavSnapshot> snapshots_;
-  std::binary_semaphore wake_{0};
+  int wake_fd_ = -1;  // eventfd: written by wake(), waited on (with a timeout) and cleared by run()
   std::atomic<bool> running_{false};
   std::atomic<std::uint64_t> heartbeat_{0};
   std::atomic<std::uint64_t> imu_overflows_{0}, aiding_overflows_{0}, nmea_overflows_{0};

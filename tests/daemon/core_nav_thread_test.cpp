@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 // NavThread's command path: every command it takes gets exactly one reply, even when the I/O
 // thread falls behind taking them; a command whose reply would have nowhere to go is refused
-// at once (counted as a reply overflow) instead of being executed and never answered.
+// at once (counted as a reply overflow) instead of being executed and never answered. Its
+// wake-up: any number of wakes before the thread runs count as one.
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -9,6 +10,7 @@
 #include <thread>
 
 #include "daemon/core/nav_thread.hpp"
+#include "tests/daemon/nav_thread_stall.hpp"
 
 namespace {
 
@@ -75,6 +77,34 @@ TEST(NavThreadCommands, EveryTakenCommandIsAnsweredWhenRepliesAreNotTaken) {
   ASSERT_TRUE(wait_until([&] { return t.pop_reply(r); }));
   EXPECT_EQ(r.id, taken + 1);
   EXPECT_FALSE(t.pop_reply(r));
+  t.stop();
+}
+
+TEST(NavThreadWake, ManyWakesWhileTheThreadIsBusyCountAsOne) {
+  // The I/O thread wakes the navigation thread once per received chunk, many times while it
+  // steps. Those wakes must coalesce: a binary semaphore released above its maximum is undefined
+  // behaviour, and one that counted them would turn the loop once per wake for nothing.
+  navd::DaemonConfig cfg;
+  nav_thread_stall::Staller::prepare(cfg);
+  nav_thread_stall::Staller staller;
+  navd::NavThread t(cfg, nav::DvlCalibration{}, staller.warn());
+  t.start();
+  ASSERT_TRUE(wait_until([&] { return staller.known() && t.heartbeat() > 0; }));
+  ASSERT_TRUE(staller.stall());  // busy (held) while the wakes arrive
+  const std::uint64_t before = t.heartbeat();
+  constexpr int kWakes = 100'000;
+  for (int i = 0; i < kWakes; ++i) t.wake();
+  ASSERT_TRUE(staller.release());
+  // Counted wakes would turn the loop kWakes times within milliseconds; coalesced ones turn it
+  // once, then once per 50 ms idle timeout. A second is far from kWakes / 2 turns (a loaded
+  // machine only turns it less).
+  EXPECT_FALSE(wait_until([&] { return t.heartbeat() - before >= kWakes / 2; }, 1s)) << t.heartbeat() - before;
+  // Still woken by the next push.
+  ASSERT_TRUE(t.push_command(set_stored(7)));
+  t.wake();
+  navd::EngineReply r;
+  ASSERT_TRUE(wait_until([&] { return t.pop_reply(r); }));
+  EXPECT_EQ(r.id, 7u);
   t.stop();
 }
 

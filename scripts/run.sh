@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: Apache-2.0
 # The README's main job: the whole system on a simulated vehicle. `navsim emulate` plays the
 # paper's TRAJ03 figure-eight with the sea-trial DVL mounting over real ptys, a TCP DVL server and
-# a simulated PPS; navd aligns itself (moored in waves), the calibration is started through the
+# a simulated PPS, with a real vehicle's sensor errors (config/sim/realistic.toml: DVL latency
+# unknown to navd, correlated DVL errors, a lever-arm survey error, time-correlated GNSS); navd aligns itself (moored in waves), the calibration is started through the
 # control socket, the pilot watches navtui (when this runs in a terminal) or progress lines, and
 # at the end the calibration is accepted and true, old and new values are printed.
 #   scripts/run.sh              the system (about 4 minutes)
@@ -119,6 +120,26 @@ tr -d ' \n' <"$run/truth.json"
 echo
 echo "old (before) and new (accepted) are in the accept reply above; stored now, with sigma:"
 sed -n '/^\[current\]/,/^$/p' "$run/state/calibration.toml" | grep -E 'misalignment|scale_factor|accepted_utc'
+echo
+# Each parameter's error against the truth, in navd's own sigma (|z| <= 2 typical, > 4 suspect).
+current=$(sed -n '/^\[current\]/,/^$/p' "$run/state/calibration.toml")
+triple() { grep -E "^$1 *=" <<<"$2" | head -n1 | sed 's/.*\[\(.*\)\].*/\1/' | tr -d ' '; }
+scalar() { grep -E "^$1 *=" <<<"$2" | head -n1 | sed 's/^[^=]*= *//'; }
+truth=$(tr -d ' \n' <"$run/truth.json")
+true_mis=$(grep -o '"misalignment_deg":\[[^]]*\]' <<<"$truth" | sed 's/.*\[\(.*\)\]/\1/')
+true_k=$(grep -o '"scale_factor":[-0-9.eE+]*' <<<"$truth" | cut -d: -f2)
+awk -v tm="$true_mis" -v tk="$true_k" -v em="$(triple misalignment_deg "$current")" \
+    -v sm="$(triple sigma_misalignment_deg "$current")" -v ek="$(scalar scale_factor "$current")" \
+    -v sk="$(scalar sigma_scale_factor "$current")" 'BEGIN {
+  split(tm, t, ","); split(em, e, ","); split(sm, s, ","); split("alpha beta gamma", n, " ")
+  print "error of the accepted calibration against the truth, in navd'"'"'s sigma:"
+  for (i = 1; i <= 3; ++i)
+    printf "  %-5s true %+8.4f deg  new %+8.4f +- %.4f deg  error %+.4f deg = %+.2f sigma\n",
+           n[i], t[i], e[i], s[i], e[i] - t[i], (e[i] - t[i]) / s[i]
+  printf "  k     true %+8.5f      new %+8.5f +- %.5f      error %+.5f     = %+.2f sigma\n",
+         tk, ek, sk, ek - tk, (ek - tk) / sk }'
+drift=$(status | number predicted_drift_percent_dt)
+[[ -n "$drift" ]] && printf 'dead-reckoning drift this calibration implies: %.3f %% of distance travelled (1 sigma)\n' "$drift"
 echo
 echo "stored calibration: $run/state/calibration.toml"
 echo "NMEA output:        TCP 127.0.0.1:$(grep -A8 '^\[\[output\]\]' "$run/navd.toml" | sed -n 's/^port *= *\([0-9]*\).*/\1/p' | head -n1)"

@@ -223,14 +223,21 @@ ImuTime ImuClock::update(std::int64_t s, std::uint8_t seq, std::uint32_t lost_be
     s_prev_ = s;
     return emit(k_prev_ + 1, 1, false);
   }
-  if (s > predicted && !(contiguous && n == 1))
-    n += 128 * std::llround(static_cast<double>(s - predicted) / (128.0 * period_ns_));
+  // Wraps the counter cannot show: a stamp is never earlier than its sample, only later, so the
+  // fewest wraps that leave a non-negative delay (floor, not nearest: a stamp delayed more than
+  // half a wrap by a loaded reader must not add 128 samples that were never lost).
+  if (s > predicted && !unbroken)
+    n += 128 * static_cast<std::int64_t>(std::floor(static_cast<double>(s - predicted) / (128.0 * period_ns_)));
   std::int64_t k = k_prev_ + n;
   double r = static_cast<double>(s - line_at(k));
   const double early_tol =
       kEarlyTolerance_periods * nominal_period_ns_ + (status_.settled ? 0.0 : max_delay_ns_);
 
-  if (!(r >= -early_tol && r <= max_delay_ns_)) {
+  // An unbroken stream with the next counter is the next sample, whatever its stamp says: a
+  // stamp earlier than the line means the line ran late (its period was fitted while a
+  // loaded reader delivered late), so the line is lowered, never re-anchored as a reset.
+  if (unbroken && r < -early_tol) ++status_.line_lowered;
+  if (!unbroken && !(r >= -early_tol && r <= max_delay_ns_)) {
     // The counter step contradicts the stamps: re-anchor on this stamp, index from elapsed time.
     ++status_.counter_resets;
     if (s < s_prev_) ++status_.backwards_stamps;

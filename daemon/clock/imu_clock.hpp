@@ -24,6 +24,10 @@
 // than imu_max_stamp_delay_s) is a counter reset / broken time base: the line is re-anchored
 // on the new stamps, keeping the period, and the sample is flagged `reset`.
 //
+// In an unbroken stream (no byte skipped, no break, the next counter) a frame is the next sample
+// whatever its stamp: a late stamp is a stalled reader (timed by the line), an early one means the
+// line ran late (fitted while the reader was stalled) and lowers it. Neither is a counter reset.
+//
 // A whole block arriving late re-anchors the line (a phase step) only when the stream broke in
 // that block; in an unbroken stream with consecutive counters the sensor's clock cannot have
 // moved, so late blocks are a stalled reader and the line stays.
@@ -72,6 +76,7 @@ struct ImuClockStatus {
   std::uint64_t phase_steps = 0;       ///< re-anchored because a whole block arrived late
   std::uint64_t clamped = 0;           ///< samples whose time was pushed forward
   std::uint64_t late_deliveries = 0;   ///< frames of an unbroken stream that arrived late (timed by the line)
+  std::uint64_t line_lowered = 0;      ///< frames of an unbroken stream earlier than the line (the line was late)
   std::uint64_t rate_faults = 0;       ///< fits refused for an implausible rate
   std::uint64_t bad_stamps = 0;        ///< stamps outside +-2^62 ns (not a monotonic time)
   std::uint64_t parser_count_mismatches = 0;  ///< parser's lost_before != counter step (parser reset)

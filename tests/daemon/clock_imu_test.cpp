@@ -308,3 +308,52 @@ TEST(ImuClock, DelayedBlocksOfAnUnbrokenStreamKeepTheSensorsClock) {
 }
 
 }  // namespace navd
+
+namespace navd {
+
+TEST(ImuClock, SustainedLateDeliveryThenPromptFramesIsNoCounterReset) {
+  // A loaded machine: for 30 s the reads of an unbroken stream arrive later and later (0 to
+  // 16 ms, within the stamp-delay bound: the reader falls behind), so the newest quarter of the
+  // fit window is late and the fitted period comes out long (~150 ppm, within the rate
+  // tolerance). When the load ends the frames arrive on time again, several ms earlier than the
+  // line. Every byte was there and every counter is the next one: nothing was lost, nothing
+  // reset; the line is lowered to the prompt arrivals.
+  SensorSim sim(100.0, 0.0, 21);
+  ImuClock clock(100.0, ClockOptions{});
+  for (const Frame& f : sim.frames(0, 3000)) static_cast<void>(clock.update(f.stamp_ns, f.seq, 0, true));
+  std::int64_t k = 3000;
+  std::int64_t max_error_ns = 0;
+  for (Frame f : sim.frames(3000, 9000)) {
+    if (k < 6000) f.stamp_ns += (k - 3000) * 16'000'000 / 3000;  // 0 growing to 16 ms
+    const ImuTime t = clock.update(f.stamp_ns, f.seq, 0, true);
+    EXPECT_FALSE(t.reset) << k;
+    EXPECT_EQ(t.lost_before, 0u) << k;
+    if (k >= 7000) max_error_ns = std::max(max_error_ns, std::abs(t.t.ns - f.truth_ns));
+    ++k;
+  }
+  EXPECT_EQ(clock.status().counter_resets, 0u);
+  EXPECT_EQ(clock.status().lost_samples, 0u);
+  EXPECT_EQ(clock.status().gaps, 0u);
+  // 10 s after the load, back on the sensor's clock within the stamps' own delay (3 ms).
+  EXPECT_LT(max_error_ns, 3'000'000);
+}
+
+TEST(ImuClock, BrokenStreamWithLateStampsInfersNoWrapsItCannotSee) {
+  // Bytes skipped (a broken stream) while the reader is stalled: 20 samples lost, the next
+  // frame's stamp 0.9 s late (more than half a wrap of 1.28 s at 100 Hz). The counter says 20
+  // were lost; a stamp is never early, so the delay explains the rest: no extra 128.
+  SensorSim sim(100.0, 0.0, 22);
+  ClockOptions o;
+  o.imu_max_stamp_delay_s = 1.0;
+  ImuClock clock(100.0, o);
+  for (const Frame& f : sim.frames(0, 3000)) static_cast<void>(clock.update(f.stamp_ns, f.seq, 0, true));
+  const std::vector<Frame> after = sim.frames(3020, 3100);
+  Frame first = after.front();
+  first.stamp_ns = first.truth_ns + 900'000'000;
+  const ImuTime t = clock.update(first.stamp_ns, first.seq, 20, false);
+  EXPECT_EQ(t.lost_before, 20u);
+  EXPECT_NEAR(static_cast<double>(t.t.ns - first.truth_ns), 0.0, 1e6);
+  EXPECT_EQ(clock.status().counter_resets, 0u);
+}
+
+}  // namespace navd

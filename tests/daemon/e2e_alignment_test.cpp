@@ -2,9 +2,11 @@
 // navd aligns itself on the emulated vehicle, as on a real one: moored in waves
 // (gyrocompassing, the emulator's default 300 s at the mooring) and in motion from GNSS
 // (--moored-s 0). Asserted: it reaches mode navigating, and its heading error against the truth
-// at the same UTC time is within 3 sigma of the heading sigma it reports (plus the truth's
-// 0.1 s row spacing times the turn rate, which the nearest row costs), its horizontal position
-// within 3 sigma + 2 m (GNSS noise the filter may not have averaged yet).
+// at the same UTC time is within kSigmaBound (4) sigma of the heading sigma it reports and within
+// kAbsHeadingBoundDeg (0.5 deg), each plus the truth's 0.1 s row spacing times the turn rate
+// (which the nearest row costs); its horizontal position within 4 sigma + 2 m (GNSS noise the
+// filter may not have averaged yet) and within the absolute GNSS bound, with a sigma that is not
+// blown up (e2e_system.hpp).
 #include <gtest/gtest.h>
 
 #include "e2e_system.hpp"
@@ -29,6 +31,9 @@ void expect_consistent_with_truth(const System& sys, const json& st) {
   EXPECT_GT(sigma_heading_deg, 0.0);
   EXPECT_LE(std::abs(heading_err_deg), kSigmaBound * sigma_heading_deg + kRowSpacingDeg)
       << "heading " << st["attitude"]["heading_deg"] << " truth " << tr->yaw_deg << " sigma " << sigma_heading_deg;
+  EXPECT_LE(std::abs(heading_err_deg), kAbsHeadingBoundDeg + kRowSpacingDeg)
+      << "heading " << st["attitude"]["heading_deg"] << " truth " << tr->yaw_deg;
+  EXPECT_EQ(position_outside_absolute(sys, st), "") << st.dump();
   const auto err = horizontal_error_m(sys, st);
   ASSERT_TRUE(err);
   const auto& sp = st["sigma_position_ned_m"];
@@ -47,7 +52,6 @@ TEST(E2eAlignment, MooredInWavesGyrocompassesAndNavigates) {
   // A while later, in motion on the trajectory, still consistent.
   const auto later = status_after(sys, *st, 60.0);
   ASSERT_TRUE(later) << "no status 60 simulated s later" << sys.logs();
-  NAVD_E2E_SKIP_IF_IMU_GAP(*st, *later);
   EXPECT_EQ(later->value("mode", ""), "navigating");
   expect_consistent_with_truth(sys, *later);
 }
@@ -60,7 +64,6 @@ TEST(E2eAlignment, InMotionFromGnssAndNavigates) {
   expect_consistent_with_truth(sys, *st);
   const auto later = status_after(sys, *st, 60.0);
   ASSERT_TRUE(later) << "no status 60 simulated s later" << sys.logs();
-  NAVD_E2E_SKIP_IF_IMU_GAP(*st, *later);
   EXPECT_EQ(later->value("mode", ""), "navigating");
   expect_consistent_with_truth(sys, *later);
 }

@@ -113,7 +113,6 @@ TEST(E2eFaults, DvlBottomLockLostAndServerRestartedRecovers) {
   ASSERT_TRUE(fi0) << sys.logs();
   const auto fi1 = status_at_truth_s(sys, truth_time_s(*dr1) + kLockLossS - 5.0, kSpeed);
   ASSERT_TRUE(fi1) << sys.logs();
-  NAVD_E2E_SKIP_IF_IMU_GAP(*nav, *fi1);
   EXPECT_EQ(fi0->value("mode", ""), "free_inertial") << fi0->dump();
   EXPECT_EQ(fi1->value("mode", ""), "free_inertial") << fi1->dump();
   EXPECT_EQ(dvl_accepted(*fi1), dvl_accepted(*fi0)) << "a report without bottom lock was used";
@@ -164,7 +163,6 @@ TEST(E2eFaults, DvlBottomLockLostAndServerRestartedRecovers) {
       },
       30s);
   ASSERT_TRUE(again) << sys.logs();
-  NAVD_E2E_SKIP_IF_IMU_GAP(*nav, *again);
   const json dvl_again = entry(*again, "sensors", "name", "dvl");
   std::printf("[dvl server] state seen while down: %s; reopens %llu -> %llu; DVL accepted %llu (down) -> %llu; "
               "reconnected after %.1f s simulated\n",

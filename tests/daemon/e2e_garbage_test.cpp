@@ -55,14 +55,15 @@ TEST(E2eGarbage, CountedAsRejectsNavigationUnaffected) {
   for (const auto& s : sensors)
     EXPECT_GT(rejects_of(*after, s), rejects_of(*before, s)) << s << ": " << after->dump() << sys.logs();
   EXPECT_TRUE(sys.navd().running());
-  // navd's mode may flicker for a second on a loaded machine (see the e2e report).
+  // The garbage hides IMU frames: those samples are lost, navd coasts over them (nav/eskf.hpp,
+  // IMU outages) and says so in its mode until the next aiding; navigating again within 30 s.
   const auto nav = sys.wait_mode({"navigating"}, 30s);
   ASSERT_TRUE(nav && nav->value("mode", "") == "navigating") << sys.logs();
-  NAVD_E2E_SKIP_IF_IMU_GAP(*before, *nav);
   const auto err = horizontal_error_m(sys, *nav);
   ASSERT_TRUE(err);
   EXPECT_LE(std::abs((*err)[0]), kSigmaBound * (*nav)["sigma_position_ned_m"][0].get<double>() + 2.0) << nav->dump();
   EXPECT_LE(std::abs((*err)[1]), kSigmaBound * (*nav)["sigma_position_ned_m"][1].get<double>() + 2.0) << nav->dump();
+  EXPECT_EQ(position_outside_absolute(sys, *nav), "") << nav->dump();
 }
 
 }  // namespace

@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: Apache-2.0
 // GNSS lost for 120 s on the emulated vehicle (the scenario flag --gnss-outage, in motion):
 // navd dead-reckons on the DVL and says so in its NMEA (GGA quality 6, RMC mode E, NMEA 0183
-// 4.11), its horizontal sigma grows during the outage, and once GNSS returns it is back to
-// quality 1 / mode A with a position within 3 sigma + 2 m of the truth.
+// 4.11), its horizontal sigma grows during the outage while its dead-reckoned position stays
+// within 4 sigma + 2 m of the truth and within the absolute GNSS bound plus 1 % of the distance
+// dead-reckoned (the DVL's calibration is the prior's here, ~0.5 % + its heading; 1 % is twice
+// that), and once GNSS returns it is back to quality 1 / mode A with a position within 4 sigma
+// + 2 m of the truth and the absolute bounds (e2e_system.hpp).
 #include <gtest/gtest.h>
 
 #include "e2e_system.hpp"
@@ -65,16 +68,22 @@ TEST(E2eGnssOutage, DeadReckonsWithQuality6AndRecovers) {
   EXPECT_EQ(last_field(during, "RMC", 12), "E") << during.substr(0, 2000);
   const auto late = wait_truth_time(sys, kOutageStartS + 100.0);
   ASSERT_TRUE(late) << sys.logs();
-  NAVD_E2E_SKIP_IF_IMU_GAP(*nav, *late);
   EXPECT_NE(late->value("mode", ""), "navigating");
   EXPECT_GT(horizontal_sigma(*late), horizontal_sigma(*early)) << early->dump() << "\n" << late->dump();
+  // Dead reckoning against the truth, not only a growing sigma.
+  EXPECT_EQ(position_outside_sigma(sys, *late, 2.0), "") << late->dump();
+  const auto dr = horizontal_error_m(sys, *late);
+  ASSERT_TRUE(dr);
+  constexpr double kTrackSpeedMps = 1.5;  // TRAJ03's cruise speed
+  const double dr_bound_m = kAbsPositionBoundWithGnssM + 0.01 * kTrackSpeedMps * 100.0;
+  EXPECT_LE(std::abs((*dr)[0]), dr_bound_m) << late->dump();
+  EXPECT_LE(std::abs((*dr)[1]), dr_bound_m) << late->dump();
 
   // 30 s after GNSS returns.
   const auto back = wait_truth_time(sys, kOutageStartS + kOutageS + 30.0);
   ASSERT_TRUE(back) << sys.logs();
   const auto again = sys.wait_mode({"navigating"}, 30s);
   ASSERT_TRUE(again && again->value("mode", "") == "navigating") << sys.logs();
-  NAVD_E2E_SKIP_IF_IMU_GAP(*nav, *again);
   const std::string after = read_tcp_until(port, gga_and_rmc);
   EXPECT_EQ(last_field(after, "GGA", 6), "1") << after.substr(0, 2000);
   EXPECT_EQ(last_field(after, "RMC", 12), "A") << after.substr(0, 2000);
@@ -82,6 +91,7 @@ TEST(E2eGnssOutage, DeadReckonsWithQuality6AndRecovers) {
   ASSERT_TRUE(err);
   EXPECT_LE(std::abs((*err)[0]), kSigmaBound * (*again)["sigma_position_ned_m"][0].get<double>() + 2.0) << again->dump();
   EXPECT_LE(std::abs((*err)[1]), kSigmaBound * (*again)["sigma_position_ned_m"][1].get<double>() + 2.0) << again->dump();
+  EXPECT_EQ(position_outside_absolute(sys, *again), "") << again->dump();
 }
 
 }  // namespace

@@ -47,22 +47,21 @@ TEST(E2eSignals, SighupReopensOutputsNavigationUndisturbed) {
       },
       60s);
   EXPECT_NE(after_text.find("GGA"), std::string::npos) << sys.logs();
-  // navd's mode flickers to free_inertial for a second now and then on a loaded machine (see
-  // the e2e report), so "still navigating" is: navigating again within 30 s.
+  // "Still navigating" is read as: navigating within 30 s (a status taken while an aiding
+  // measurement is a moment stale reads free_inertial).
   const auto after = sys.wait_mode({"navigating"}, 30s);
   ASSERT_TRUE(after) << sys.logs();
   EXPECT_TRUE(sys.navd().running()) << sys.logs();
   EXPECT_EQ(after->value("mode", ""), "navigating");
   EXPECT_GT((*after)["counters"]["nav_steps"].get<long long>(), (*before)["counters"]["nav_steps"].get<long long>());
-  // Undisturbed: still navigating, still stepping, still where the truth is. (The reset
-  // counters are not compared: navd resets its position after IMU gaps on a loaded machine,
-  // unrelated to the signal; see the e2e report.)
-  NAVD_E2E_SKIP_IF_IMU_GAP(*before, *after);
+  // Undisturbed: still navigating, still stepping, still where the truth is, within navd's
+  // sigma and the absolute GNSS bound.
   const auto err = horizontal_error_m(sys, *after);
   ASSERT_TRUE(err);
   const auto& sp = (*after)["sigma_position_ned_m"];
   EXPECT_LE(std::abs((*err)[0]), kSigmaBound * sp[0].get<double>() + 2.0) << after->dump();
   EXPECT_LE(std::abs((*err)[1]), kSigmaBound * sp[1].get<double>() + 2.0) << after->dump();
+  EXPECT_EQ(position_outside_absolute(sys, *after), "") << after->dump();
 }
 
 TEST(E2eSignals, BrokenConfigurationExits78NamingTheLine) {

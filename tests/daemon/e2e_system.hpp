@@ -92,13 +92,14 @@ class System {
     /// > 0: navd.toml's [alignment] fine_attitude_sigma_deg (the heading sigma at which navd
     /// ends its fine alignment and navigates); 0 keeps navd's default (0.2 deg).
     double fine_heading_sigma_deg = 0.0;
+    std::string trajectory = "traj03";  ///< the emulator's --trajectory
   };
 
   explicit System(Options o) : opt_(std::move(o)) {}
 
   /// Starts the emulator and waits for its navd.toml. False (and a message) when it does not come.
   bool start_emulator() {
-    std::vector<std::string> argv = {NAVSIM_EXE,       "emulate",     "--trajectory", "traj03",     "--speed",
+    std::vector<std::string> argv = {NAVSIM_EXE,       "emulate",     "--trajectory", opt_.trajectory, "--speed",
                                      fmt(opt_.speed),  "--moored-s",  fmt(opt_.moored_s), "--run-dir", dir_.path(),
                                      "--nmea-port",    "0",           "--dvl-port",   "0",          "--pps-port",
                                      "0"};
@@ -223,19 +224,6 @@ class System {
   std::unique_ptr<navd_test::Child> emulator_;
   std::unique_ptr<navd_test::Child> navd_;
 };
-
-/// navd bug (see the e2e report): when the IMU clock model declares samples lost (a counter
-/// reset after a descheduled moment on a loaded machine; the emulator lost no byte), the
-/// vertical velocity jumps by about g times the gap and the filter then gates out the aiding.
-/// True when that happened between two statuses: the accuracy checks after it are skipped.
-inline bool navd_imu_gap_between(const json& before, const json& after) {
-  return after["time_sync"].value("imu_counter_resets", 0) > before["time_sync"].value("imu_counter_resets", 0);
-}
-#define NAVD_E2E_SKIP_IF_IMU_GAP(before, after)                                                                 \
-  if (::navd_e2e::navd_imu_gap_between(before, after))                                                          \
-  GTEST_SKIP() << "navd bug: IMU counter reset (samples declared lost though the emulator dropped none), "    \
-                  "vertical velocity jumps by ~g x gap, aiding gated out: "                                      \
-               << (after)["time_sync"].dump()
 
 /// Horizontal position error of a status against the truth at its UTC [north, east] in metres.
 inline std::optional<std::array<double, 2>> horizontal_error_m(const System& sys, const json& st) {
@@ -405,6 +393,49 @@ inline json entry(const json& st, const std::string& list, const std::string& ke
     for (const auto& e : st[list])
       if (e.value(key, "") == value) return e;
   return json::object();
+}
+
+// ---- absolute bounds (besides the sigma-relative ones) ------------------------------------------
+// The emulated vehicle's GNSS is config/sim/realistic.toml's (via the built-in realistic
+// vehicle): 1 m white plus a 10 m / 300 s Gauss-Markov error per horizontal axis. While GNSS
+// is in use navd cannot be better than that error, and a consistent filter cannot be much
+// worse; so, per horizontal axis:
+constexpr double kGnssAxisSigmaM = 10.05;  // hypot(1, 10)
+/// |error| <= 3 GNSS sigma: a filter whose position is off by more has lost its GNSS.
+constexpr double kAbsPositionBoundWithGnssM = 3.0 * kGnssAxisSigmaM;
+/// navd's own sigma <= 1.5 GNSS sigma: while fixes are applied the covariance cannot stay much
+/// above the fixes' (a blown-up covariance would let every sigma-relative check pass).
+constexpr double kMaxSigmaWithGnssM = 1.5 * kGnssAxisSigmaM;
+/// Heading after fine alignment: navd's default ends it at 0.2 deg sigma; 0.5 deg is 2.5 sigma
+/// of that and far below what an unaligned or mis-signed heading gives.
+constexpr double kAbsHeadingBoundDeg = 0.5;
+
+/// "" when the horizontal position is within the absolute GNSS bound and navd's sigma is not
+/// blown up (kMaxSigmaWithGnssM), else what is off.
+inline std::string position_outside_absolute(const System& sys, const json& st) {
+  const auto err = horizontal_error_m(sys, st);
+  if (!err) return "no truth for the status " + st.dump();
+  std::string why;
+  for (int i = 0; i < 2; ++i) {
+    const double e = (*err)[static_cast<std::size_t>(i)];
+    const double sigma = st["sigma_position_ned_m"][i].get<double>();
+    const char* axis = i == 0 ? "north" : "east";
+    if (!(std::abs(e) <= kAbsPositionBoundWithGnssM))
+      why += std::string(axis) + " error " + std::to_string(e) + " m beyond the absolute bound; ";
+    if (!(sigma > 0.0 && sigma <= kMaxSigmaWithGnssM))
+      why += std::string(axis) + " sigma " + std::to_string(sigma) + " m outside (0, " +
+             std::to_string(kMaxSigmaWithGnssM) + "] m; ";
+  }
+  return why;
+}
+
+/// Heading error against the truth at the status's UTC [deg]; nullopt without truth.
+inline std::optional<double> heading_error_deg(const System& sys, const json& st) {
+  const auto t = utc_to_truth_s(st.value("utc", ""));
+  if (!t) return std::nullopt;
+  const auto tr = sys.truth_at(*t);
+  if (!tr) return std::nullopt;
+  return wrap_deg(st["attitude"]["heading_deg"].get<double>() - tr->yaw_deg);
 }
 
 inline double horizontal_sigma_m(const json& st) {

@@ -391,6 +391,8 @@ TEST(MeasurementModels, DvlNoiseCoversTheLatencyJitter) {
   DvlVelocity z;
   z.v_d_mps = Vec3(1.5, 0.0, 0.0);
   DvlSpec spec;
+  spec.time_offset_jitter_s = 0.0;  // the defaults model a real DVL: jitter and ping averaging
+  spec.ping_duration_s = 0.0;
   const Linearized<3> base = dvl_model(n, z, spec);
   spec.time_offset_jitter_s = 0.01;
   const Mat3 dR_jitter = dvl_model(n, z, spec).R - base.R;

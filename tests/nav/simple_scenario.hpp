@@ -113,6 +113,15 @@ inline NavigatorConfig simple_config(const SimpleScenario& sc) {
   cfg.imu.accel_bias_tau_s = 0.0;
   cfg.imu.gyro_bias_instability_radps = 0.0;
   cfg.imu.accel_bias_instability_mps2 = 0.0;
+  // The generator's DVL is exact apart from white noise: no latency, bias, sound-speed drift,
+  // jitter or ping averaging, and the lever arm it uses is the configured one. The filter is
+  // told so (the core's defaults are a real DVL's).
+  cfg.dvl.estimate_time_offset = false;
+  cfg.dvl.bias_sigma_mps = 0.0;
+  cfg.dvl.scale_drift_sigma = 0.0;
+  cfg.dvl.time_offset_jitter_s = 0.0;
+  cfg.dvl.ping_duration_s = 0.0;
+  cfg.dvl.lever_arm_sigma_m = 0.0;
   return cfg;
 }
 

@@ -6,27 +6,28 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
-#include <fstream>
-#include <sstream>
+#include <algorithm>
+#include <cerrno>
 #include <vector>
 
 namespace navd {
 
 namespace {
 
-bool proc_groups_contain(pid_t pid, gid_t gid) {
-  if (pid <= 0) return false;
-  std::ifstream in("/proc/" + std::to_string(pid) + "/status");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.rfind("Groups:", 0) != 0) continue;
-    std::istringstream ids(line.substr(7));
-    unsigned long id = 0;
-    while (ids >> id)
-      if (static_cast<gid_t>(id) == gid) return true;
-    return false;
+/// The peer's supplementary groups as the kernel recorded them at connect (SO_PEERGROUPS,
+/// Linux 4.13); empty when the kernel would not say.
+std::vector<gid_t> peer_groups(int fd) {
+  std::vector<gid_t> groups(64);
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    socklen_t len = static_cast<socklen_t>(groups.size() * sizeof(gid_t));
+    if (getsockopt(fd, SOL_SOCKET, SO_PEERGROUPS, groups.data(), &len) == 0) {
+      groups.resize(len / sizeof(gid_t));
+      return groups;
+    }
+    if (errno != ERANGE) break;
+    groups.resize(len / sizeof(gid_t) + 1);  // ERANGE: len says how much is needed
   }
-  return false;
+  return {};
 }
 
 bool user_groups_contain(uid_t uid, gid_t gid) {
@@ -65,6 +66,7 @@ PeerInfo read_peer_credentials(int fd) {
     peer.uid = cred.uid;
     peer.gid = cred.gid;
     peer.known = true;
+    peer.groups = peer_groups(fd);
   }
   return peer;
 }
@@ -74,7 +76,8 @@ CommandPermission::CommandPermission(std::string group)
 
 bool CommandPermission::in_group(const PeerInfo& peer) const {
   if (!gid_) return false;
-  return peer.gid == *gid_ || proc_groups_contain(peer.pid, *gid_) || user_groups_contain(peer.uid, *gid_);
+  return peer.gid == *gid_ || std::find(peer.groups.begin(), peer.groups.end(), *gid_) != peer.groups.end() ||
+         user_groups_contain(peer.uid, *gid_);
 }
 
 void CommandPermission::decide(PeerInfo& peer) const {

@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: Apache-2.0
-// Who is on the other end of a control connection (SO_PEERCRED, unix(7)) and whether they may
-// send commands: root, navd's own uid, or a member of the configured group (primary gid, the
-// supplementary groups the process holds (/proc/<pid>/status "Groups:"), or the groups its
-// user is listed in (getgrouplist(3))). Read-only requests are open to anyone who could connect:
-// the socket's 0660 mode and group already decide that.
+// Who is on the other end of a control connection (SO_PEERCRED and SO_PEERGROUPS, unix(7)) and
+// whether they may send commands: root, navd's own uid, or a member of the configured group
+// (primary gid, the supplementary groups the process held when it connected, or the groups its
+// user is listed in (getgrouplist(3))). Both socket options are the kernel's record of the
+// connect, so neither a hidden /proc (ProtectProc=invisible) nor a reused pid can mislead the
+// check. Read-only requests are open to anyone who could connect: the socket's 0660 mode and
+// group already decide that.
 #pragma once
 #include <sys/types.h>
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace navd {
 
@@ -19,9 +22,11 @@ struct PeerInfo {
   bool known = false;         ///< SO_PEERCRED answered
   bool may_command = false;
   std::string refusal;        ///< why not, in words, when !may_command
+  std::vector<gid_t> groups;  ///< supplementary groups at connect time (SO_PEERGROUPS)
 };
 
-/// SO_PEERCRED of a connected Unix socket; known = false when the kernel would not say.
+/// SO_PEERCRED and SO_PEERGROUPS of a connected Unix socket; known = false when the kernel
+/// would not say who it is (no groups: only the primary gid and the user's listed groups count).
 PeerInfo read_peer_credentials(int fd);
 
 class CommandPermission {

@@ -8,6 +8,12 @@ add_executable(daemon_control_server_test ${CMAKE_CURRENT_LIST_DIR}/control_serv
 target_link_libraries(daemon_control_server_test PRIVATE navd_control GTest::gtest_main navd_warnings)
 gtest_discover_tests(daemon_control_server_test PROPERTIES LABELS daemon)
 
+# The command permission against forked peers of another uid and groups (runs as root; skips
+# with a message otherwise).
+add_executable(daemon_control_peer_test ${CMAKE_CURRENT_LIST_DIR}/control_peer_test.cpp)
+target_link_libraries(daemon_control_peer_test PRIVATE navd_control GTest::gtest_main navd_warnings)
+gtest_discover_tests(daemon_control_peer_test PROPERTIES LABELS daemon)
+
 add_executable(daemon_control_status_test ${CMAKE_CURRENT_LIST_DIR}/control_status_test.cpp)
 target_link_libraries(daemon_control_status_test PRIVATE navd_control GTest::gtest_main navd_warnings)
 gtest_discover_tests(daemon_control_status_test PROPERTIES LABELS daemon)

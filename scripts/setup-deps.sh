@@ -1,16 +1,22 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: Apache-2.0
 # Installs the Debian 12 packages navd needs, by name, only where missing (idempotent).
+#   scripts/setup-deps.sh         everything: the programs, the tests, benchmarks, fuzzing, packaging
+#   scripts/setup-deps.sh --run   only what building and running the programs needs (scripts/run.sh)
 set -euo pipefail
 pkgs=(
-  build-essential cmake ninja-build pkg-config clang
+  build-essential cmake ninja-build pkg-config help2man
   libeigen3-dev libgeographiclib-dev libboost-dev libgpiod-dev
-  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libsystemd-dev
-  libncurses-dev libgtest-dev libgmock-dev libbenchmark-dev
-  gnuplot-nox socat tmux gpsd gpsd-clients
-  help2man man-db systemd
-  debhelper lintian
+  libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev libsystemd-dev libncurses-dev
+  gnuplot-nox
 )
+if [[ "${1:-}" != --run ]]; then
+  pkgs+=(
+    clang libspdlog-dev libgtest-dev libgmock-dev libbenchmark-dev
+    socat tmux gpsd gpsd-clients
+    man-db systemd debhelper lintian
+  )
+fi
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

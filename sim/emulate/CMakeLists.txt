@@ -14,7 +14,7 @@ add_library(sim_emulate STATIC
   emulator.cpp
   emulate_command.cpp
 )
-target_include_directories(sim_emulate PUBLIC ${PROJECT_SOURCE_DIR} PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_include_directories(sim_emulate PUBLIC ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # The default vehicle, compiled in from the shipped scenario (re-configured when it changes).
 set(NAVSIM_REALISTIC_SCENARIO ${PROJECT_SOURCE_DIR}/config/sim/realistic.toml)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${NAVSIM_REALISTIC_SCENARIO})

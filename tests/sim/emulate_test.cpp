@@ -40,6 +40,8 @@
 #include "sim/emulate/moored_truth.hpp"
 #include "sim/emulate/playlist.hpp"
 #include "sim/emulate/pps_sender.hpp"
+#include "sim/emulate/realistic_vehicle.hpp"
+#include "sim/run.hpp"
 #include "sim/sensor_streams.hpp"
 #include "sim/wire_export.hpp"
 #include "tests/common/read_file.hpp"
@@ -62,14 +64,16 @@ constexpr std::uint64_t kSeed = 4;
 const std::vector<std::string> kScenarioFlags = {"--trajectory", "traj03", "--seed", "4",
                                                  "--misalignment-deg", "1.5,-0.5,2", "--scale-factor", "0.01"};
 
-/// The scenario the child plays, rebuilt here from the same flags' values.
+/// The scenario the child plays (its default vehicle, the realistic one, with the same flags),
+/// rebuilt here.
 sim::Scenario scenario() {
   sim::CliOverrides o;
   o.trajectory = "traj03";
   o.seed = kSeed;
   o.misalignment_deg = {1.5, -0.5, 2.0};
   o.scale_factor = 0.01;
-  return sim::build_scenario(o);
+  const std::string realistic = sim::emulate::kRealisticVehicleToml;
+  return sim::build_scenario(o, &realistic, sim::emulate::kRealisticVehicleName);
 }
 
 struct Child {
@@ -255,6 +259,24 @@ TEST_F(EmulateProcess, GeneratedNavdConfigLoadsWithNavdsLoader) {
   EXPECT_NEAR(c.nav.dvl.sigma_fraction_of_speed, sc.dvl.sigma_fraction_of_speed, 1e-15);
   EXPECT_NEAR(c.nav.imu.gyro_arw_rad_per_sqrt_s, sc.imu.spec.gyro_arw_rad_per_sqrt_s, 1e-15);
   EXPECT_NEAR(c.nav.imu.accel_bias_initial_sigma_mps2, sc.imu.spec.accel_bias_initial_sigma_mps2, 1e-15);
+  // The DVL as a user knows it: the latency navsim run's filter is told (not the simulated one),
+  // the datasheet's error figures and a survey accuracy, as navsim run tells its filter.
+  const navd::SensorOptions& dvl = *by_kind[navd::SensorKind::dvl];
+  EXPECT_DOUBLE_EQ(dvl.latency_s, sc.filter.dvl_time_offset_s);
+  EXPECT_NE(dvl.latency_s, sc.dvl.latency_s);
+  EXPECT_DOUBLE_EQ(dvl.dvl.transport_latency_s, 0.0);
+  const nav::DvlSpec told = sim::navigator_config(sc).dvl;
+  EXPECT_EQ(c.nav.dvl.estimate_time_offset, told.estimate_time_offset);
+  EXPECT_DOUBLE_EQ(c.nav.dvl.time_offset_sigma_s, told.time_offset_sigma_s);
+  EXPECT_DOUBLE_EQ(c.nav.dvl.bias_sigma_mps, told.bias_sigma_mps);
+  EXPECT_DOUBLE_EQ(c.nav.dvl.scale_drift_sigma, told.scale_drift_sigma);
+  EXPECT_DOUBLE_EQ(c.nav.dvl.lever_arm_sigma_m, told.lever_arm_sigma_m);
+  EXPECT_GT(c.nav.dvl.lever_arm_sigma_m, 0.0) << "a user is never told a perfect survey";
+  // Not synchronised: the emulated DVL's time_of_validity is off UTC, so navd cannot trust it
+  // and times the DVL by its receive stamp, whose jitter (the emulator's scheduling on the
+  // scaled clock) is added to the latency jitter.
+  EXPECT_GT(std::abs(sc.dvl.clock_offset_s), 0.5);
+  EXPECT_GT(c.nav.dvl.time_offset_jitter_s, told.time_offset_jitter_s);
 }
 
 TEST_F(EmulateProcess, SensorsSpeakTheirProtocolsWithTheScenariosValues) {
@@ -376,7 +398,14 @@ TEST_F(EmulateProcess, SensorsSpeakTheirProtocolsWithTheScenariosValues) {
       if (!v) return;
       ++reports;
       ASSERT_TRUE(v->time_of_validity_us.has_value());
-      const std::int64_t t_ns = static_cast<std::int64_t>(*v->time_of_validity_us) * 1000 - sim::kDefaultWireUtcStartNs;
+      ASSERT_TRUE(v->time_of_transmission_us.has_value());
+      // On the DVL's own (unsynchronised) clock; its tot - tov is the processing part of the
+      // latency only, the transfer after it is not in the report.
+      const sim::Scenario& sc = ex.sc;
+      const std::int64_t t_ns = static_cast<std::int64_t>(*v->time_of_validity_us) * 1000 - sim::kDefaultWireUtcStartNs -
+                                std::llround(sc.dvl.clock_offset_s * 1e9);
+      EXPECT_NEAR(static_cast<double>(*v->time_of_transmission_us - *v->time_of_validity_us) * 1e-6,
+                  sc.dvl.latency_s - sc.dvl.transmission_delay_s, 1e-6);
       for (std::size_t i = 0; i < ex.st.dvl.size(); ++i)
         if (ex.play.dvl_ping_ns[i] == t_ns) {
           for (int a = 0; a < 3; ++a)

@@ -11,6 +11,8 @@ add_library(navtui_model STATIC
   model/words.cpp
   model/canvas.cpp
   model/plot_store.cpp
+  model/convergence_eta.cpp
+  model/figure_eight.cpp
   model/ui_state.cpp
   model/view_model.cpp
   model/panels_overview.cpp

@@ -46,12 +46,18 @@ std::vector<DocCapture> replay_captures(Size z) {
   const test::ScriptedRun& run = h.run;
   replay_at(h, 0);
   shot(h, "aligning", "Step 1, pre-checks: INS still aligning");
+  handle_key(h.ui, 'o', &h.status, h.conn);
+  shot(h, "overview-aligning", "Overview while coarse-aligning: attitude, speed and sigma not known yet");
+  handle_key(h.ui, 'w', &h.status, h.conn);
   replay_at(h, 6);
   shot(h, "bottom-lock", "Step 1, pre-checks: waiting for bottom lock");
   replay_at(h, run.first_collecting + 40);
   shot(h, "starboard-loop", "Step 2, manoeuvre: the starboard loop");
   replay_at(h, run.first_paused + 2);
   shot(h, "paused", "Step 2, paused: GNSS lost during the port loop");
+  handle_key(h.ui, 'o', &h.status, h.conn);
+  shot(h, "overview-paused", "Overview, GNSS lost: the warning, rejects apart from data not used");
+  handle_key(h.ui, 'w', &h.status, h.conn);
   replay_at(h, run.first_paused + 30);
   shot(h, "port-loop", "Step 2, manoeuvre: the port loop, resumed");
   handle_key(h.ui, '3', &h.status, h.conn);

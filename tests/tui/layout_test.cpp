@@ -52,6 +52,34 @@ std::vector<std::string> cut_lines(const Frame& f) {
   return cut;
 }
 
+/// Warnings as navd words them (daemon/control/warnings.cpp) on the emulated vehicle.
+const std::vector<std::string>& live_warnings() {
+  static const std::vector<std::string> w{
+      "no stored DVL calibration (no stored calibration (/tmp/navd-test-4Q7azh/state/calibration.toml does not exist): "
+      "starting from the zero calibration): using the zero calibration",
+      "GNSS lost: dead reckoning on the DVL (horizontal sigma 12.4 m)",
+      "gnss (gnss): no data for 12 s",
+      "DVL disagrees with the INS by 7.3 sigma for 12 s",
+      "GNSS position rejected for 30 s (rejected_gate)",
+      "PPS not in use: time from GNSS sentences only",
+      "IMU queue overflowed 12 times: the navigation thread fell behind",
+      "recording dropped 1234 records"};
+  return w;
+}
+
+/// The time-sync, output and recording lines at their widest: IMU gaps, large counters, a
+/// serial output, a long recording path.
+void widest_timing(protocol::Status& s) {
+  s.time_sync.state = "gnss";
+  s.time_sync.offset_s = -0.123456;
+  s.time_sync.jitter_s = 0.0012345;
+  s.time_sync.pps_edges = 1234567;
+  s.time_sync.imu_gaps = 123456;
+  s.outputs = {{"nmea", "udp", "192.168.100.200:10110", 1, 123456789, 9999999999, 0, 12345},
+               {"autopilot", "serial", "/dev/serial/by-id/usb-FTDI_FT232R_USB_UART_A50285BI-if00-port0", 0, 1234567, 0, 0, 0}};
+  s.recording = {true, "/var/lib/navd-sea-trial/recordings/2025-06-01T10-00-00Z-navd-raw-sensor-data.navlog", 12345678901, 123456, 42};
+}
+
 struct View {
   Screen screen;
   Step step;
@@ -162,8 +190,76 @@ TEST(TuiLayout, NothingIsCutAt80x24InConfirmationsNoticesAndConnectionStates) {
     h.status.calibration.store.loaded = false;
     h.status.calibration.store.message = "no stored calibration (/var/lib/navd/state/calibration.toml): using the zero calibration";
     collect(h, at + " not stored", cuts);
+    // The overview's live content as navd sends it on the emulated vehicle: its own warnings
+    // (daemon/control/warnings.cpp: the store's path, GNSS lost), the time sync with IMU gaps,
+    // outputs, a long recording path, and numbers at their widest.
+    h.status = kept;
+    h.status.warnings = live_warnings();
+    for (std::size_t n : {std::size_t{1}, std::size_t{2}, live_warnings().size()}) {
+      h.status.warnings.assign(live_warnings().begin(), live_warnings().begin() + static_cast<std::ptrdiff_t>(n));
+      widest_timing(h.status);
+      collect(h, at + " overview live, " + std::to_string(n) + " warnings", cuts);
+    }
+    h.status = kept;
   }
   EXPECT_TRUE(cuts.empty()) << cuts.size() << " cut:\n" << listed(cuts);
+}
+
+/// A panel's lines as one text, the continuation indents of wrapped lines folded back.
+std::string panel_text(const Panel* p) {
+  std::string t;
+  for (const Line& l : p->lines) {
+    const std::string s = l.text();
+    t += (s.starts_with("! ") || s.starts_with("  ") ? s.substr(2) : s) + " ";
+  }
+  return t;
+}
+
+TEST(TuiLayout, TheOverviewWrapsLongWarningsAndTimeSyncAndSaysWhatItCannotShow) {
+  Harness h;
+  h.play(h.run.first_collecting + 5);
+  h.ui.screen = Screen::overview;
+  // navd's warning with the store's path, the time sync with IMU gaps: whole at 80x24.
+  const std::string store = "no stored DVL calibration (no stored calibration (/var/lib/navd/calibration.toml does not exist): "
+                            "starting from the zero calibration): using the zero calibration";
+  h.status.warnings = {store};
+  h.status.time_sync.imu_gaps = 12;
+  h.status.time_sync.pps_edges = 1234;
+  test::Shot s = h.screen(80, 24, true);
+  const Panel* w = s.frame.panel("warnings");
+  ASSERT_NE(w, nullptr);
+  ASSERT_EQ(w->lines.size(), 3u) << s.text;
+  EXPECT_TRUE(w->lines[0].text().starts_with("! ")) << s.text;
+  EXPECT_TRUE(w->lines[1].text().starts_with("  ")) << s.text;
+  EXPECT_TRUE(w->lines[2].text().starts_with("  ")) << s.text;
+  EXPECT_NE(panel_text(w).find(store), std::string::npos) << s.text;
+  ASSERT_NE(s.frame.panel("timing"), nullptr);
+  const std::string sync = s.frame.panel("timing")->lines.at(0).text();
+  EXPECT_TRUE(sync.starts_with("Sync pps+gnss  offset ")) << s.text;
+  EXPECT_NE(sync.find("IMU gaps 12"), std::string::npos) << s.text;
+  // What has no row says so: "... N more lines".
+  EXPECT_NE(s.frame.panel("timing")->lines.back().text().find(" more line"), std::string::npos) << s.text;
+  std::vector<std::string> cut = cut_lines(s.frame);
+  EXPECT_TRUE(cut.empty()) << listed({cut.begin(), cut.end()});
+
+  // Everything at its widest and more warnings than rows: a marker, nothing cut unseen; 160x48
+  // shows every warning and every time-sync item whole.
+  h.status.warnings = live_warnings();
+  widest_timing(h.status);
+  s = h.screen(80, 24, true);
+  EXPECT_NE(s.frame.panel("warnings")->lines.back().text().find(" more line"), std::string::npos) << s.text;
+  EXPECT_NE(s.frame.panel("timing")->lines.back().text().find(" more line"), std::string::npos) << s.text;
+  cut = cut_lines(s.frame);
+  EXPECT_TRUE(cut.empty()) << listed({cut.begin(), cut.end()});
+  s = h.screen(160, 48, true);
+  cut = cut_lines(s.frame);
+  EXPECT_TRUE(cut.empty()) << listed({cut.begin(), cut.end()});
+  for (const std::string& warning : live_warnings()) EXPECT_NE(panel_text(s.frame.panel("warnings")).find(warning), std::string::npos) << warning << "\n" << s.text;
+  const std::string timing = panel_text(s.frame.panel("timing"));
+  for (const char* item : {"IMU gaps 123456", "PPS edges 1234567", "offset -123.456 ms", "12345 errors", "42 dropped", "12345 MB",
+                           "/dev/serial/by-id/usb-FTDI_FT232R_USB_UART_A50285BI-if00-port0"})
+    EXPECT_NE(timing.find(item), std::string::npos) << item << "\n" << s.text;
+  EXPECT_EQ(timing.find(" more line"), std::string::npos) << s.text;
 }
 
 /// Every instruction the calibration manager has, as (code, navd's text), from nav itself.

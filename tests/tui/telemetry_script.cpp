@@ -38,7 +38,8 @@ protocol::Status base(double t_s) {
   s.attitude = {0.2, -0.4, 90.0};
   s.sigma_attitude_deg = {0.01, 0.01, 0.08};
   protocol::SensorStatus imu{"imu", "imu", "kvh1750", "open", 1000.0, 0.001, false, 100000, 3600000, 0, {}, 0};
-  protocol::SensorStatus gnss{"gnss", "gnss", "nmea", "open", 1.0, 0.4, false, 300, 20000, 0, {{"checksum", 2}}, 0};
+  protocol::SensorStatus gnss{"gnss", "gnss", "nmea", "open", 1.0, 0.4, false, 300, 20000, 0, {{"bad_checksum", 2}}, 0};
+  gnss.not_used = {{"course_undefined", 40}, {"unknown_sentence", 12}};  // moored, then GSV
   protocol::SensorStatus dvl{"dvl", "dvl", "wl-dvl", "open", 8.0, 0.1, false, 2400, 200000, 0, {}, 0, 23.4, true};
   protocol::SensorStatus depth{"depth", "depth", "prvat", "open", 4.0, 0.2, false, 1200, 40000, 0, {}, 0};
   s.sensors = {imu, gnss, dvl, depth};
@@ -129,6 +130,10 @@ void set_parameters(protocol::Status& s, double collecting_s, bool converged) {
   }
   c.estimate.scale_factor = c.parameters[3].estimate;
   c.sigma.scale_factor = c.parameters[3].sigma;
+  // The drift it implies, as navd's predicted_drift_percent_dt looks (along track the scale
+  // factor's sigma, across it the heading misalignment's): unknown before collecting.
+  c.predicted_drift_percent_dt =
+      collecting_s > 0.0 ? 100.0 * std::hypot(c.parameters[3].sigma, c.parameters[2].sigma * kPi / 180.0) : protocol::kUnknown;
 }
 
 void place(protocol::Status& s, double north_m, double east_m, double heading_deg, double speed_mps) {

@@ -103,7 +103,7 @@ void walk_replay(int w, int h, const std::string& locale, const std::string& nam
   ASSERT_TRUE(tmux.wait_for("Complete a full starboard loop")) << tmux.capture();
   ASSERT_TRUE(tmux.wait_for("Calibration 2/4 Manoeuvre"));
   s = tmux.capture();
-  EXPECT_TRUE(has(s, "Information"));
+  EXPECT_TRUE(has(s, "Progress ")) << s;
   EXPECT_EQ(has_braille(s), utf8);
   screens.add("Step 2, manoeuvre: the starboard loop", s);
   expect_model_screen(tmux, model, w, h, utf8);

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <bit>
 #include <iostream>
 #include <set>
@@ -13,7 +14,10 @@
 #include "protocol/parameters.hpp"
 #include "model_harness.hpp"
 #include "telemetry_script.hpp"
+#include "protocol/status_json.hpp"
 #include "tui/model/canvas.hpp"
+#include "tui/model/convergence_eta.hpp"
+#include "tui/model/figure_eight.hpp"
 #include "tui/model/format.hpp"
 #include "tui/model/view_model.hpp"
 #include "tui/model/words.hpp"
@@ -175,12 +179,280 @@ TEST(TuiViewModel, ManoeuvreFollowsTheInstructionAndNeverShowsFullProgressBefore
   // One loop done: its row in the per-loop table (360 deg to starboard).
   EXPECT_TRUE(contains(s.text, "1             0      360     1194")) << s.text;
 
+  // Every sigma below its threshold and navd's own progress at 1, but not converged (the
+  // stability window): 99 %, never 100 %.
   protocol::Status almost = h.status;
-  almost.calibration.progress = 1.0;  // navd says 1, but it has not converged
+  almost.calibration.progress = 1.0;
+  for (auto& q : almost.calibration.parameters) q.sigma = q.threshold * 0.9;
   h.status = almost;
   s = h.screen();
-  EXPECT_TRUE(contains(s.text, " 99 %")) << s.text;
+  EXPECT_TRUE(contains(s.text, " 99 %  sigma at threshold: settling")) << s.text;
   EXPECT_FALSE(contains(s.text, "100 %"));
+}
+
+/// A sigma history that falls as 1/sqrt(1 + t/tau): its information 1/sigma^2 grows linearly,
+/// so sigma reaches `threshold` at exactly tau ((prior/threshold)^2 - 1).
+std::vector<ParamPoint> sqrt_decay(double prior, double tau_s, double t_end_s, double period_s = 1.0) {
+  std::vector<ParamPoint> v;
+  for (double t = 0.0; t <= t_end_s + 1e-9; t += period_s) v.push_back({t, 0.0, prior / std::sqrt(1.0 + t / tau_s)});
+  return v;
+}
+
+protocol::CalibrationParameter parameter(const char* name, double prior, double threshold, double sigma, bool required = true) {
+  protocol::CalibrationParameter q;
+  q.name = name;
+  q.prior_sigma = prior;
+  q.threshold = threshold;
+  q.sigma = sigma;
+  q.required = required;
+  q.verdict = sigma <= threshold ? "good" : "improving";
+  return q;
+}
+
+/// A calibration collecting for `t_s` at 1.5 m/s with the sqrt_decay sigmas: gamma reaches its
+/// threshold at 594 s, k at 300 s, beta at 144 s; alpha is not required.
+struct SyntheticRun {
+  PlotStore store;
+  protocol::CalibrationInfo cal;
+  SyntheticRun(double t_s, double gamma_tau_s = 6.0) {
+    const struct { const char* name; double prior, threshold, tau; bool required; } p[4] = {
+        {"alpha", 1.0, 0.5, 1e6, false}, {"beta", 1.0, 0.2, 6.0, true}, {"gamma", 1.0, 0.1, gamma_tau_s, true}, {"k", 0.1, 0.001, 0.03, true}};
+    cal.state = "collecting";
+    cal.mode = "calibrate";
+    cal.progress = 0.78;  // navd's information ratio: not what the bar shows
+    cal.manoeuvre.collecting_s = t_s;
+    cal.manoeuvre.elapsed_s = t_s;
+    cal.manoeuvre.distance_m = 1.5 * t_s;
+    cal.manoeuvre.speed_mps = 1.5;
+    store.valid = true;
+    store.started_t_s = 0.0;
+    for (std::size_t i = 0; i < 4; ++i) {
+      store.params[i] = sqrt_decay(p[i].prior, p[i].tau, t_s);
+      cal.parameters.push_back(parameter(p[i].name, p[i].prior, p[i].threshold, store.params[i].back().sigma, p[i].required));
+    }
+  }
+};
+
+TEST(TuiConvergenceEta, TimeAndDistanceToGoFromTheSigmaTrendOfASyntheticHistory) {
+  SyntheticRun run(200.0);
+  ConvergenceEta e = estimate_convergence(run.store, run.cal);
+  ASSERT_EQ(e.state, ConvergenceEta::State::converging);
+  EXPECT_EQ(e.limiting, 2u);  // gamma takes longest
+  EXPECT_NEAR(e.remaining_s, 594.0 - 200.0, 0.5);
+  EXPECT_NEAR(e.remaining_m, 1.5 * (594.0 - 200.0), 1.0);
+  EXPECT_NEAR(e.fraction, 200.0 / 594.0, 1e-3);  // linear in the pilot's clock
+
+  // Half a minute in: navd's ratio says 78 %, the plan says 5 % and nine minutes to go.
+  e = estimate_convergence(SyntheticRun(29.0).store, SyntheticRun(29.0).cal);
+  ASSERT_EQ(e.state, ConvergenceEta::State::converging);
+  EXPECT_NEAR(e.fraction, 29.0 / 594.0, 1e-3);
+  EXPECT_NEAR(e.remaining_s, 565.0, 0.5);
+
+  // Each second of the run, the estimate plus the time collected is the same 594 s.
+  for (double t : {40.0, 120.0, 350.0, 590.0}) {
+    SyntheticRun r(t);
+    const ConvergenceEta x = estimate_convergence(r.store, r.cal);
+    ASSERT_EQ(x.state, ConvergenceEta::State::converging) << t;
+    EXPECT_NEAR(t + x.remaining_s, 594.0, 0.5) << t;
+  }
+
+  // On screen: the bar, its percent, the time and distance to go and which parameter.
+  Harness h;
+  h.play(h.run.first_collecting + 5);
+  h.store = run.store;
+  h.status.calibration = run.cal;
+  h.status.calibration.instruction = {"starboard_loop", "Complete a full starboard loop"};
+  const Shot s = h.screen(80, 24, true);
+  EXPECT_TRUE(contains(s.text, "Progress ")) << s.text;
+  EXPECT_TRUE(contains(s.text, " 33 %  ~6m34s, ~591 m to go (γ)")) << s.text;
+  expect_fits(s.frame);
+}
+
+TEST(TuiConvergenceEta, NoTrendYetAStalledSigmaAndConvergenceAreSaid) {
+  SyntheticRun early(5.0);  // six samples over five seconds: no trend yet
+  ConvergenceEta e = estimate_convergence(early.store, early.cal);
+  EXPECT_EQ(e.state, ConvergenceEta::State::estimating);
+  EXPECT_LT(e.fraction, 0.1);
+  EXPECT_FALSE(std::isfinite(e.remaining_s));
+
+  // Gamma's sigma flat for the last two minutes: the manoeuvre adds nothing to it.
+  SyntheticRun flat(400.0);
+  for (ParamPoint& q : flat.store.params[2])
+    if (q.t_s > 250.0) q.sigma = flat.store.params[2][250].sigma;
+  flat.cal.parameters[2].sigma = flat.store.params[2].back().sigma;
+  e = estimate_convergence(flat.store, flat.cal);
+  EXPECT_EQ(e.state, ConvergenceEta::State::stalled);
+  EXPECT_EQ(e.limiting, 2u);
+  EXPECT_LT(e.fraction, 0.99);
+  Harness h;
+  h.play(h.run.first_collecting + 5);
+  h.store = flat.store;
+  h.status.calibration = flat.cal;
+  EXPECT_TRUE(contains(h.screen(80, 24, true).text, "σ not falling (γ)")) << h.screen(80, 24, true).text;
+
+  flat.cal.state = "converged";
+  e = estimate_convergence(flat.store, flat.cal);
+  EXPECT_EQ(e.state, ConvergenceEta::State::converged);
+  EXPECT_EQ(e.fraction, 1.0);
+  flat.cal.state = "waiting_for_preconditions";
+  EXPECT_EQ(estimate_convergence(flat.store, flat.cal).state, ConvergenceEta::State::not_collecting);
+}
+
+TEST(TuiFigureEight, AnchoredWhereThePilotGotUnderWayAlongTheHeading) {
+  std::vector<protocol::TrackPoint> track;
+  // Moored near the calibration's origin for a while (drifting a little), then under way from
+  // (north 100, east 50) heading 30 deg.
+  for (int i = 0; i < 10; ++i) track.push_back({static_cast<double>(i), 100.0 + 0.01 * i, 50.0, 200.0});
+  track.push_back({10.0, 100.1, 50.0, 30.0});
+  const double psi = 30.0 * M_PI / 180.0;
+  for (int i = 1; i <= 20; ++i) track.push_back({10.0 + i, 100.1 + 1.5 * i * std::cos(psi), 50.0 + 1.5 * i * std::sin(psi), 30.0});
+  EightAnchor a = figure_eight_anchor(track, 45.0);
+  EXPECT_TRUE(a.started);
+  EXPECT_NEAR(a.north_m, 100.1, 1e-9);
+  EXPECT_NEAR(a.east_m, 50.0, 1e-9);
+  EXPECT_NEAR(a.heading_deg, 30.0, 1e-9);
+  // Both loops touch at the anchor, their centres across the heading: the path leaves the anchor
+  // along the loops' common tangent.
+  const auto pts = figure_eight_points(a, 190.0);
+  double nearest = 1e9;
+  int gaps = 0;
+  for (const auto& [e, n] : pts) {
+    if (!std::isfinite(e)) {
+      ++gaps;
+      continue;
+    }
+    nearest = std::min(nearest, std::hypot(e - a.east_m, n - a.north_m));
+    EXPECT_LE(std::hypot(e - a.east_m, n - a.north_m), 2 * 190.0 + 1e-6);
+  }
+  EXPECT_LT(nearest, 1e-6);
+  EXPECT_EQ(gaps, 2);
+  const double along_e = std::sin(psi), along_n = std::cos(psi);
+  for (const auto& [e, n] : pts)
+    if (std::isfinite(e)) {
+      EXPECT_NEAR((e - a.east_m) * along_e + (n - a.north_m) * along_n, 0.0, 190.0 + 1e-6);
+    }
+
+  // Not under way yet: at the vehicle, along its heading now.
+  track.resize(10);
+  a = figure_eight_anchor(track, 45.0);
+  EXPECT_FALSE(a.started);
+  EXPECT_NEAR(a.north_m, 100.09, 1e-9);
+  EXPECT_NEAR(a.heading_deg, 45.0, 1e-9);
+  a = figure_eight_anchor({}, protocol::kUnknown);
+  EXPECT_EQ(a.north_m, 0.0);
+  EXPECT_EQ(a.heading_deg, 0.0);
+
+  // In the track panel the eight's crossing is where the scripted vehicle got under way.
+  Harness h;
+  h.play(h.run.first_collecting + 40);
+  const Panel* p = h.screen(80, 24, true).frame.panel("track");
+  ASSERT_NE(p, nullptr);
+  ASSERT_FALSE(p->plots.empty());
+  const auto start = figure_eight_anchor(h.store.track, h.status.attitude.heading_deg);
+  EXPECT_TRUE(start.started);
+  double d = 1e9;
+  for (const auto& [e, n] : p->plots[0].series[0].points)
+    if (std::isfinite(e)) d = std::min(d, std::hypot(e - start.east_m, n - start.north_m));
+  EXPECT_LT(d, 1e-6);
+}
+
+TEST(TuiViewModel, WhileCoarseAligningAttitudeSpeedAndSigmaAreNotKnownYet) {
+  Harness h;
+  h.play(0);
+  ASSERT_EQ(h.status.phase, "coarse");
+  h.ui.screen = Screen::overview;
+  Shot s = h.screen(80, 24, false);
+  EXPECT_TRUE(contains(s.text, "Roll, pitch, heading and their sigma: not known yet (coarse alignment)")) << s.text;
+  EXPECT_TRUE(contains(s.text, "Speed, course, velocity: not known yet (coarse alignment)")) << s.text;
+  EXPECT_TRUE(contains(s.text, "approximate, sigma not known yet")) << s.text;
+  EXPECT_FALSE(contains(s.text, "Roll 0.20")) << s.text;
+  EXPECT_FALSE(contains(s.text, "sigma NED 0.80")) << s.text;
+  h.ui.screen = Screen::wizard;
+  s = h.screen(80, 24, false);
+  EXPECT_TRUE(contains(s.text, "Speed                not known yet (coarse alignment)")) << s.text;
+  // Fine alignment: the filter runs, its numbers mean something.
+  h.status.phase = "fine";
+  h.ui.screen = Screen::overview;
+  s = h.screen(80, 24, false);
+  EXPECT_TRUE(contains(s.text, "Roll 0.20 deg  pitch -0.40 deg  heading 90.00 deg")) << s.text;
+}
+
+TEST(TuiViewModel, SensorRejectsAreWhatNavdRefusedNotWhatItHadNoUseFor) {
+  Harness h;
+  h.play(0);
+  h.ui.screen = Screen::overview;
+  protocol::SensorStatus& g = h.status.sensors[1];
+  g.rejects = {};
+  g.not_used = {{"course_undefined", 478}, {"unknown_sentence", 2}};  // moored: no course at zero speed
+  Shot s = h.screen(80, 24, false);
+  EXPECT_TRUE(contains(s.text, "rejects  unused reopens")) << s.text;
+  EXPECT_TRUE(contains(s.text, pad_left("0", 8) + pad_left("480", 8) + pad_left("0", 8))) << s.text;
+  g.rejects = {{"bad_checksum", 3}, {"implausible_value", 1}};
+  s = h.screen(80, 24, false);
+  EXPECT_TRUE(contains(s.text, pad_left("4", 8) + pad_left("480", 8) + pad_left("0", 8))) << s.text;
+  // From the wire, with and without the not_used key (older navd).
+  nlohmann::json j = protocol::to_json(h.status);
+  EXPECT_EQ(j["sensors"][1]["not_used"]["course_undefined"], 478);
+  auto back = protocol::parse_status(j);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_EQ(back.value().sensors[1].not_used, g.not_used);
+  j["sensors"][1].erase("not_used");
+  back = protocol::parse_status(j);
+  ASSERT_TRUE(back.ok()) << back.error();
+  EXPECT_TRUE(back.value().sensors[1].not_used.empty());
+}
+
+TEST(TuiViewModel, TheDecisionSaysTheDriftTheCalibrationImpliesWithOrWithoutIt) {
+  Harness h;
+  h.play(h.run.lines.size() - 1);
+  handle_key(h.ui, '4', &h.status, h.conn);
+  h.status.calibration.predicted_drift_percent_dt = 0.12;
+  // Through the wire, as navtui reads navd's status line.
+  nlohmann::json j = protocol::to_json(h.status);
+  EXPECT_EQ(j["calibration"]["predicted_drift_percent_dt"], 0.12);
+  auto with = protocol::parse_status(j);
+  ASSERT_TRUE(with.ok()) << with.error();
+  h.status = with.value();
+  for (bool utf8 : {false, true}) {
+    const Shot s = h.screen(80, 24, utf8);
+    const std::string text = std::string("expected drift with this calibration: 0.12 % of distance (1 ") + (utf8 ? "σ" : "sigma") +
+                             "); keep manoeuvring to lower it";
+    std::string panel_text;
+    for (const Line& l : s.frame.panel("decision")->lines) panel_text += l.text() + " ";
+    EXPECT_TRUE(contains(panel_text, text)) << s.text;
+    expect_fits(s.frame);
+  }
+  // Said again in the confirmation, before anything is written.
+  h.conn.read_only = false;
+  handle_key(h.ui, kKeyEnter, &h.status, h.conn);
+  EXPECT_TRUE(contains(h.screen(80, 24, false).text, "Expected dead-reckoning drift: 0.12 % of distance (1 sigma)")) << h.screen().text;
+  handle_key(h.ui, 'n', &h.status, h.conn);
+  // A status that lacks the key (older navd) or has it null: not known yet, nothing fails.
+  j["calibration"].erase("predicted_drift_percent_dt");
+  auto without = protocol::parse_status(j);
+  ASSERT_TRUE(without.ok()) << without.error();
+  EXPECT_FALSE(std::isfinite(without.value().calibration.predicted_drift_percent_dt));
+  h.status = without.value();
+  Shot s = h.screen(80, 24, false);
+  EXPECT_TRUE(contains(s.text, "expected drift with this calibration: not known yet")) << s.text;
+  EXPECT_FALSE(contains(s.text, "Expected dead-reckoning drift"));
+  j["calibration"]["predicted_drift_percent_dt"] = nullptr;
+  auto null_drift = protocol::parse_status(j);
+  ASSERT_TRUE(null_drift.ok()) << null_drift.error();
+  EXPECT_FALSE(std::isfinite(null_drift.value().calibration.predicted_drift_percent_dt));
+}
+
+TEST(TuiViewModel, TheDecisionSaysReadOnlyOnceWhenAKeyIsPressedInAReplay) {
+  Harness h;
+  h.play(h.run.lines.size() - 1);
+  h.conn = test::replaying("telemetry.jsonl");
+  handle_key(h.ui, '4', &h.status, h.conn);
+  handle_key(h.ui, kKeyEnter, &h.status, h.conn);  // a replay sends nothing: navtui says so
+  ASSERT_TRUE(h.ui.notice);
+  const std::string text = h.screen(80, 24, true).text;
+  const std::string line = "read-only: replay of a recording: commands go nowhere";
+  ASSERT_NE(text.find(line), std::string::npos) << text;
+  EXPECT_EQ(text.find(line, text.find(line) + 1), std::string::npos) << text;
 }
 
 TEST(TuiViewModel, PausedStatesSayWhyAndWhatToDo) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // The wizard's decision: old versus new with sigma and the difference, the per-parameter accept
 // toggles, what an accept will write, and the stored calibration with its history.
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 
@@ -59,6 +60,46 @@ std::string value_cell(std::size_t i, double v, bool sign) {
 
 }  // namespace
 
+namespace {
+
+struct Tail {
+  Line line;
+  int keep;  ///< smaller: kept longer
+};
+
+// Under the decision's table, most needed first: the last notice, the state, the drift this
+// calibration implies, read-only, the hint; when rows are short the hint, then read-only (the
+// header says it too) give way (decision_panel).
+std::vector<Tail> decision_tail(const Ctx& ctx, int width) {
+  const protocol::Status& s = *ctx.s;
+  const UiState& ui = *ctx.in.ui;
+  std::vector<Tail> tail;
+  auto add = [&](const std::string& text, Style style, int keep) {
+    for (const std::string& l : wrap(text, width)) tail.push_back({Line(l, style), keep});
+  };
+  const std::string& st = s.calibration.state;
+  if (st == "converged") add("Converged. Tick what to keep (a b g k), Enter to accept, x to reject.", Style::ok, 1);
+  else if (st == "idle") add("No calibration running: s starts one.", Style::dim, 1);
+  else add("Not converged: " + reason_text(s.calibration.reason) + ".", Style::warn, 1);
+  if (s.calibration.mode == "calibrate")
+    add(drift_text(s.calibration, ctx.utf8), std::isfinite(s.calibration.predicted_drift_percent_dt) ? Style::title : Style::dim, 2);
+  if (st != "converged" && st != "idle" && !ui.notice) add("navd refuses Enter until then; F forces an accept (asks first).", Style::warn, 4);
+  // Once: the notice of a key pressed while read-only says the same as the standing line.
+  const std::string read_only = "read-only: " + ctx.in.conn.read_only_reason;
+  if (ctx.in.conn.read_only && !(ui.notice && ui.notice->text == read_only)) add(read_only, Style::warn, 3);
+  if (ui.notice) add(ui.notice->text, ui.notice->style, 0);
+  return tail;
+}
+
+}  // namespace
+
+std::string drift_text(const protocol::CalibrationInfo& c, bool utf8) {
+  const double d = c.predicted_drift_percent_dt;
+  if (!std::isfinite(d)) return "expected drift with this calibration: not known yet (navd has not computed it)";
+  return "expected drift with this calibration: " + fixed(d, 2) + " % of distance (1 " + sigma_sign(utf8) +
+         "); keep manoeuvring to lower it";
+}
+
 PanelSpec history_panel() {
   return {4, 11, 3, [](const Ctx& ctx, Rect r) {
             Panel p = make_panel("history", "History (newest first)", r);
@@ -103,8 +144,10 @@ PanelSpec history_panel() {
           }};
 }
 
-PanelSpec decision_panel() {
-  return {10, 11, 0, [](const Ctx& ctx, Rect r) {
+PanelSpec decision_panel(const Ctx& ctx, int width) {
+  // The table's header and rows, a spacer, what is under it: no empty rows kept from History.
+  const int want = ctx.s ? 2 + 5 + 1 + static_cast<int>(decision_tail(ctx, width - 2).size()) : 10;
+  return {10, std::max(10, want), 0, [](const Ctx& ctx, Rect r) {
             Panel p = make_panel("decision", "Decision: old vs new", r);
             if (!ctx.s) {
               p.lines.emplace_back("waiting for telemetry", Style::dim);
@@ -141,27 +184,20 @@ PanelSpec decision_panel() {
               if (q) l.add(" " + verdict_tag(q->verdict) + " " + verdict_text(q->verdict), verdict_style(q->verdict));
               p.lines.push_back(l);
             }
-            // Under the table: the state, what to do, read-only, the last notice; the spacer and
-            // the hint give way first when rows are short.
-            std::vector<Line> tail;
-            const std::string& st = s.calibration.state;
-            if (st == "converged") tail.emplace_back("Converged. Tick what to keep (a b g k), Enter to accept, x to reject.", Style::ok);
-            else if (st == "idle") tail.emplace_back("No calibration running: s starts one.", Style::dim);
-            else {
-              for (const std::string& l : wrap("Not converged: " + reason_text(s.calibration.reason) + ".", inner_w(r)))
-                tail.emplace_back(l, Style::warn);
-              if (!ui.notice) tail.emplace_back("navd refuses Enter until then; F forces an accept (asks first).", Style::warn);
-            }
-            if (ctx.in.conn.read_only) tail.emplace_back("read-only: " + ctx.in.conn.read_only_reason, Style::warn);
-            if (ui.notice)
-              for (const std::string& l : wrap(ui.notice->text, inner_w(r))) tail.emplace_back(l, ui.notice->style);
-            if (static_cast<int>(p.lines.size() + tail.size()) < inner_h(r)) p.lines.emplace_back("");
-            p.lines.insert(p.lines.end(), tail.begin(), tail.end());
+            std::vector<Tail> tail = decision_tail(ctx, inner_w(r));
+            const int room = inner_h(r) - static_cast<int>(p.lines.size());
+            for (int drop = 4; static_cast<int>(tail.size()) > room && drop >= 1; --drop)
+              std::erase_if(tail, [drop](const Tail& t) { return t.keep == drop; });
+            if (static_cast<int>(tail.size()) < room) p.lines.emplace_back("");
+            for (Tail& t : tail) p.lines.push_back(std::move(t.line));
             return p;
           }};
 }
 
-PanelSpec stored_panel() {
+PanelSpec stored_panel(const Ctx& ctx) {
+  // Loaded, its last row (the file's path) is optional: a History entry gets a row first. Not
+  // loaded, navd's message says why and is never cut.
+  const int extra = ctx.s && ctx.s->calibration.store.loaded ? 4 : -1;
   return {5, 6, 2, [](const Ctx& ctx, Rect r) {
             Panel p = make_panel("stored", "Stored calibration", r);
             if (!ctx.s) {
@@ -196,7 +232,7 @@ PanelSpec stored_panel() {
                 for (const std::string& l : rows) p.lines.emplace_back(l, Style::dim);
             }
             return p;
-          }};
+          }, extra};
 }
 
 std::vector<Line> force_reasons(const Ctx& ctx, const UiState& ui) {
@@ -245,6 +281,9 @@ std::vector<Line> accept_confirmation(const Ctx& ctx, const UiState& ui, bool fo
     else kept += (kept.empty() ? "" : ", ") + param_symbol(i, u) + " " + param_value(i, old_v, u, true);
   }
   if (!kept.empty()) out.emplace_back("Kept as stored: " + kept);
+  if (std::isfinite(s.calibration.predicted_drift_percent_dt))
+    out.emplace_back("Expected dead-reckoning drift: " + fixed(s.calibration.predicted_drift_percent_dt, 2) + " % of distance (1 " +
+                     sigma_sign(u) + ")");
   std::string names;
   for (std::size_t i = 0; i < 4; ++i)
     if (ui.accept[i]) names += (names.empty() ? "" : ",") + std::string(protocol::kParameterNames[i]);

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "protocol/parameters.hpp"
+#include "tui/model/figure_eight.hpp"
 #include "tui/model/format.hpp"
 #include "tui/model/panels.hpp"
 #include "tui/model/words.hpp"
@@ -48,20 +49,10 @@ PanelSpec track_panel() {
             const auto& track = ctx.store->track;
             const int rows = inner_h(r) - 1, cols = inner_w(r);
             if (rows < 2 || cols < 8) return p;
-            double psi_deg = track.empty() ? (ctx.s ? ctx.s->attitude.heading_deg : 0.0) : track.front().heading_deg;
-            if (!std::isfinite(psi_deg)) psi_deg = 0.0;
-            const double psi = psi_deg * kPi / 180.0;
-            // Loop centres either side of the start, across the initial heading: (north, east).
-            const double right_n = -std::sin(psi), right_e = std::cos(psi);
-            Series eight{Series::Kind::dashes, Style::dim, '.', {}};
-            for (int side : {-1, 1}) {
-              const double cn = side * kFigureEightRadius_m * right_n, ce = side * kFigureEightRadius_m * right_e;
-              for (int k = 0; k <= 72; ++k) {
-                const double a = 2.0 * kPi * k / 72.0;
-                eight.points.emplace_back(ce + kFigureEightRadius_m * std::cos(a), cn + kFigureEightRadius_m * std::sin(a));
-              }
-              eight.points.emplace_back(protocol::kUnknown, protocol::kUnknown);
-            }
+            // Anchored where the pilot started the manoeuvre, along the heading there.
+            const double heading_now = ctx.s && attitude_known(*ctx.s) ? ctx.s->attitude.heading_deg : protocol::kUnknown;
+            const EightAnchor anchor = figure_eight_anchor(track, heading_now);
+            Series eight{Series::Kind::dashes, Style::dim, '.', figure_eight_points(anchor, kFigureEightRadius_m)};
             Series path{Series::Kind::line, Style::ok, '*', {}};
             for (const auto& t : track) path.points.emplace_back(t.east_m, t.north_m);
             double e_min = 1e300, e_max = -1e300, n_min = 1e300, n_max = -1e300;
@@ -85,7 +76,8 @@ PanelSpec track_panel() {
             plot.y_max = cn + m_per_col * rows;
             plot.series = {eight, path};
             if (!track.empty())
-              plot.markers.push_back({track.back().east_m, track.back().north_m, heading_arrow(ctx.s ? ctx.s->attitude.heading_deg : track.back().heading_deg, ctx.utf8), Style::selected});
+              plot.markers.push_back({track.back().east_m, track.back().north_m,
+                                      heading_arrow(ctx.s ? heading_now : track.back().heading_deg, ctx.utf8), Style::selected});
             p.lines.emplace_back("one column = " + fixed(m_per_col, 0) + " m  " + (ctx.utf8 ? "━" : "*") + " path  " +
                                      (ctx.utf8 ? "┄" : ".") + " suggested figure-eight 2 x " + fixed(kFigureEightRadius_m, 0) + " m radius",
                                  Style::dim);

@@ -5,6 +5,8 @@
 #include <cmath>
 
 #include "protocol/parameters.hpp"
+#include "tui/model/convergence_eta.hpp"
+#include "tui/model/figure_eight.hpp"
 #include "tui/model/format.hpp"
 #include "tui/model/panels.hpp"
 #include "tui/model/words.hpp"
@@ -15,7 +17,7 @@ namespace {
 
 // Below this the DVL's velocity carries little calibration information (the errors scale with
 // speed: ../shared/docs/calibration-ux.md, "What the manoeuvre excites").
-constexpr double kMinUnderWaySpeed_mps = 0.5;
+constexpr double kMinUnderWaySpeed_mps = kUnderWaySpeed_mps;
 
 const protocol::SensorStatus* sensor(const protocol::Status& s, const char* kind) {
   for (const auto& x : s.sensors)
@@ -37,17 +39,36 @@ Line check(bool ok, const std::string& what, const std::string& why) {
   return l;
 }
 
-std::string progress_percent(const protocol::CalibrationInfo& c) {
-  double p = std::isfinite(c.progress) ? std::clamp(c.progress, 0.0, 1.0) : 0.0;
-  // 100 % only at convergence (ArduPilot's rule, ../shared/docs/calibration-ux.md).
-  if (c.state != "converged") p = std::min(p, 0.99);
-  else p = 1.0;
-  return std::to_string(static_cast<int>(std::floor(p * 100.0))) + " %";
-}
-
-double shown_progress(const protocol::CalibrationInfo& c) {
-  const double p = std::isfinite(c.progress) ? std::clamp(c.progress, 0.0, 1.0) : 0.0;
-  return c.state == "converged" ? 1.0 : std::min(p, 0.99);
+// The progress line: the bar on the time scale of convergence_eta.hpp, its percent, and the
+// time and distance still to go (the limiting parameter named), or why there is no estimate.
+Line progress_line(const Ctx& ctx, int width) {
+  const protocol::CalibrationInfo& c = ctx.s->calibration;
+  const ConvergenceEta e = estimate_convergence(*ctx.store, c);
+  const bool u = ctx.utf8;
+  const std::string who = e.limiting < 4 ? " (" + param_symbol(e.limiting, u) + ")" : "";
+  std::string rest;
+  Style rest_style = Style::normal;
+  switch (e.state) {
+    case ConvergenceEta::State::converged: rest = "converged"; rest_style = Style::ok; break;
+    case ConvergenceEta::State::at_threshold: rest = sigma_sign(u) + " at threshold: settling"; break;
+    case ConvergenceEta::State::converging:
+      if (e.remaining_s > kEtaPlannable_s) rest = "over 4 h at this rate" + who;
+      else
+        rest = "~" + duration(std::round(e.remaining_s)) + (std::isfinite(e.remaining_m) ? ", ~" + fixed(e.remaining_m, 0) + " m" : "") +
+               " to go" + who;
+      break;
+    case ConvergenceEta::State::stalled: rest = sigma_sign(u) + " not falling" + who; rest_style = Style::warn; break;
+    case ConvergenceEta::State::estimating: rest = "estimating the time to go"; rest_style = Style::dim; break;
+    case ConvergenceEta::State::not_collecting: rest = "not collecting"; rest_style = Style::dim; break;
+  }
+  const std::string pct = std::to_string(static_cast<int>(std::floor(e.fraction * 100.0))) + " %";
+  // "Progress " + bar + " " + percent (5) + "  " + the rest, in `width` columns.
+  const int bar_w = std::max(8, width - 9 - 6 - 2 - display_width(rest));
+  Line l("Progress ");
+  l.add(bar(e.fraction, bar_w, u), e.state == ConvergenceEta::State::converged ? Style::ok : Style::warn);
+  l.add(" " + pad_left(pct, 5) + "  ");
+  l.add(truncate(rest, std::max(0, width - 9 - bar_w - 8)), rest_style);
+  return l;
 }
 
 Panel waiting(Panel p, const Ctx& ctx) {
@@ -117,10 +138,12 @@ PanelSpec prechecks_panel() {
             else dtext = "bottom lock, " + (altitude.empty() ? std::string() : altitude + ", ") + d->name + " " + fixed(d->rate_hz, 1) + " Hz";
             p.lines.push_back(check(lock, "DVL bottom lock", dtext));
 
-            const bool moving = std::isfinite(s.speed_mps) && s.speed_mps >= kMinUnderWaySpeed_mps &&
-                                s.calibration.instruction.code != "get_under_way";
-            p.lines.push_back(check(moving, "Speed", fixed(s.speed_mps, 2) + " m/s" +
-                                                         (moving ? "" : ": get under way (at least " + fixed(kMinUnderWaySpeed_mps, 1) + " m/s)")));
+            // Before the coarse alignment ends navd's speed is a placeholder, not a measurement.
+            const bool speed_known = attitude_known(s) && std::isfinite(s.speed_mps);
+            const bool moving = speed_known && s.speed_mps >= kMinUnderWaySpeed_mps && s.calibration.instruction.code != "get_under_way";
+            p.lines.push_back(check(moving, "Speed", !speed_known ? "not known yet (" + phase_text(s.phase) + ")"
+                                                                  : fixed(s.speed_mps, 2) + " m/s" +
+                                                                        (moving ? "" : ": get under way (at least " + fixed(kMinUnderWaySpeed_mps, 1) + " m/s)")));
 
             const bool synced = s.time_sync.state != "none";
             p.lines.push_back(check(synced, "Time sync", synced ? s.time_sync.state : "none: UTC unknown (GNSS time or PPS needed)"));
@@ -159,9 +182,7 @@ PanelSpec instruction_panel(bool with_coverage) {
             p.title += " [" + (c.instruction.code.empty() ? std::string("none") : c.instruction.code) + "]";
             p.lines.push_back(Line("> ", Style::title).add(instruction_text(c.instruction.code, c.instruction.text), Style::title));
             if (!with_coverage) return p;
-            const int w = std::max(10, inner_w(r) - 30);
-            p.lines.push_back(Line("Information ").add(bar(shown_progress(c), w, ctx.utf8), c.state == "converged" ? Style::ok : Style::warn)
-                                  .add(" " + pad_left(progress_percent(c), 5)));
+            p.lines.push_back(progress_line(ctx, inner_w(r)));
             const protocol::Manoeuvre& m = c.manoeuvre;
             const std::string deg = degree_sign(ctx.utf8);
             p.lines.emplace_back("Turned port " + fixed(m.port_turned_deg, 0) + deg + "  starboard " + fixed(m.starboard_turned_deg, 0) + deg +

@@ -47,6 +47,8 @@ std::vector<Panel> stack(const Ctx& ctx, const std::vector<PanelSpec>& specs, Re
     rows[i] = specs[i].min_h;
     used += rows[i];
   }
+  auto extra = [&](std::size_t i) { return specs[i].extra_priority < 0 ? specs[i].priority : specs[i].extra_priority; };
+  std::stable_sort(by_priority.begin(), by_priority.end(), [&](std::size_t a, std::size_t b) { return extra(a) < extra(b); });
   for (std::size_t i : by_priority) {
     if (rows[i] == 0 || specs[i].want_h < 0) continue;
     const int more = std::min(specs[i].want_h - rows[i], area.height - used);
@@ -239,7 +241,7 @@ std::vector<Panel> wizard(const Ctx& ctx, Rect area) {
     case Step::prechecks:
       left.push_back(instruction_panel(false));
       left.push_back(prechecks_panel());
-      (wide ? right : left).push_back(stored_panel());
+      (wide ? right : left).push_back(stored_panel(ctx));
       break;
     case Step::manoeuvre:
       left.push_back(instruction_panel(true));
@@ -252,8 +254,8 @@ std::vector<Panel> wizard(const Ctx& ctx, Rect area) {
       left.push_back(convergence_panel(wide ? 2 : 1));
       break;
     case Step::decision:
-      left.push_back(decision_panel());
-      left.push_back(stored_panel());
+      left.push_back(decision_panel(ctx, wide ? area.width / 2 : area.width));
+      left.push_back(stored_panel(ctx));
       if (wide) right.push_back(convergence_panel(1));
       (wide ? right : left).push_back(history_panel());
       break;

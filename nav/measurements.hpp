@@ -3,6 +3,7 @@
 // time of validity on the one nav::Time base. Units in names; frames: n = NED, b = body FRD,
 // d = DVL instrument frame (x forward, y right, z down when perfectly mounted).
 #pragma once
+#include <limits>
 #include "nav/earth.hpp"
 #include "nav/rotation.hpp"
 #include "nav/time.hpp"
@@ -25,6 +26,9 @@ struct GnssPosition {
   int fix_quality = 1;                     ///< NMEA GGA quality (0 = invalid)
   int satellites = -1;                     ///< -1 = unknown
   double hdop = -1.0;                      ///< -1 = unknown
+  /// Geoid above the ellipsoid at the fix (the receiver's GGA field 11, or the configured value
+  /// when it gave none), m; NaN = unknown. Kept with the fix for the MSL altitude navd sends.
+  double geoid_separation_m = std::numeric_limits<double>::quiet_NaN();
 };
 
 /// GNSS Doppler velocity of the antenna, NED. Horizontal-only when has_vertical is false

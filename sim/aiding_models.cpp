@@ -121,6 +121,7 @@ nav::GnssPosition GnssModel::position(const TruthState& s, nav::Time t) {
   m.fix_quality = 1;
   m.satellites = o_.satellites;
   m.hdop = o_.hdop;
+  m.geoid_separation_m = o_.geoid_separation_m;
   return m;
 }
 

@@ -72,6 +72,10 @@ struct GnssOptions {
   Intervals outages;
   int satellites = 10;                    ///< reported with each fix (the core gates calibration on them)
   double hdop = 0.9;
+  /// Geoid above the ellipsoid at the scenario's place, reported in GGA field 11 (altitude =
+  /// ellipsoidal height - separation). About 47 m off Livorno (EGM96); the simulator has no
+  /// geoid model (Debian ships GeographicLib's without its data files): set it for other places.
+  double geoid_separation_m = 47.0;
   bool velocity = false;                  ///< Doppler velocity output (default off: the paper aids with position only)
   double velocity_sigma_mps = 0.05;       ///< per axis, white
 };

@@ -228,6 +228,7 @@ void read_gnss(Section s, GnssOptions& o) {
   s.intervals("outages", o.outages);
   s.integer("satellites", o.satellites);
   s.nonneg("hdop", o.hdop);
+  s.num("geoid_separation_m", o.geoid_separation_m);
   s.boolean("velocity", o.velocity);
   s.nonneg("velocity_sigma_mps", o.velocity_sigma_mps);
   s.finish();

@@ -6,8 +6,8 @@
 //                 accel_mode delta_velocity_mps, data_rate_hz = IMU rate: wire_kvh_config()),
 //                 float32, status 0x77 (all axes good), 7-bit sequence counter = sample index % 128.
 //   gnss.nmea     NMEA 0183, talker GP, per GNSS epoch GGA, RMC, GST, ZDA. UTC = utc_start + the
-//                 simulated time. Altitude: the ellipsoidal height as MSL with geoid separation 0
-//                 (the simulator's geoid is the ellipsoid). RMC speed/course only when the scenario
+//                 simulated time. Altitude: MSL with the scenario's geoid separation ([gnss]
+//                 geoid_separation_m): altitude + separation = the ellipsoidal height. RMC speed/course only when the scenario
 //                 has GNSS velocity on (else empty fields: the receiver reports no Doppler). GST:
 //                 sigma lat/lon/alt = the fix's sigma_ned, ellipse = the larger/smaller of n, e.
 //                 Outage epochs (GNSS on, epoch inside an outage): GGA with quality 0 and no

@@ -72,8 +72,11 @@ std::string gnss_epoch(std::int64_t utc_unix_ns, const nav::GnssPosition* fix,
     gga.satellites = fix->satellites >= 0 ? std::optional<std::uint32_t>(static_cast<std::uint32_t>(fix->satellites))
                                           : std::nullopt;
     if (fix->hdop >= 0.0) gga.hdop = fix->hdop;
-    gga.alt_msl_m = fix->antenna.h_m;  // the simulator's geoid is the ellipsoid (sim/wire_export.hpp)
-    gga.geoid_sep_m = 0.0;
+    // MSL altitude and the place's geoid separation (GGA fields 9 and 11): they add up to the
+    // antenna's ellipsoidal height.
+    const double sep_m = std::isfinite(fix->geoid_separation_m) ? fix->geoid_separation_m : 0.0;
+    gga.alt_msl_m = fix->antenna.h_m - sep_m;
+    gga.geoid_sep_m = sep_m;
   }
   append(out, encode(gga), "GGA");
 

@@ -101,6 +101,7 @@ BridgeResult<Bridged<nav::GnssPosition>> GnssAssembler::on_gga(const nmea::Gga& 
   p.fix_quality = g.fix_quality;
   p.satellites = g.satellites ? static_cast<int>(*g.satellites) : -1;
   p.hdop = g.hdop && std::isfinite(*g.hdop) && *g.hdop >= 0.0 ? *g.hdop : -1.0;
+  p.geoid_separation_m = sep_m;
 
   double sh = noise_.sigma_horizontal_m, sv = noise_.sigma_vertical_m;
   if (opt_.scale_sigma_by_hdop && p.hdop > 1.0) {

@@ -41,6 +41,12 @@ const char* command_name(const EngineCommandBody& b) {
 NavEngine::NavEngine(const DaemonConfig& cfg, const nav::DvlCalibration& stored) : cfg_(cfg), stored_(stored) {
   pending_.reserve(kMaxPending);
   replies_.reserve(16);
+  // Before the first fix, the MSL altitude sent uses the GNSS receiver's configured separation.
+  for (const SensorOptions& so : cfg_.sensors)
+    if (so.kind == SensorKind::gnss && so.enabled) {
+      gnss_geoid_separation_m_ = so.gnss.default_geoid_separation_m;
+      break;
+    }
   if (cfg_.start.lat_rad && cfg_.start.lon_rad)
     known_position_ = nav::Geodetic{*cfg_.start.lat_rad, *cfg_.start.lon_rad, cfg_.start.h_m.value_or(0.0)};
   restart_navigator();
@@ -142,6 +148,7 @@ void NavEngine::apply(const AidingInput& in) {
     if (!known_position_) known_position_ = g->antenna;
     gnss_satellites_ = g->satellites;
     gnss_hdop_ = g->hdop;
+    if (std::isfinite(g->geoid_separation_m)) gnss_geoid_separation_m_ = g->geoid_separation_m;
   }
   if (!alignment_started_) {
     nav::UpdateResult r;
@@ -250,6 +257,7 @@ void NavEngine::fill(NavSnapshot& s) const {
   s.imu_t_rx_ns = last_imu_rx_.ns;
   s.gnss_satellites = gnss_satellites_;
   s.gnss_hdop = gnss_hdop_;
+  s.gnss_geoid_separation_m = gnss_geoid_separation_m_;
 }
 
 }  // namespace navd

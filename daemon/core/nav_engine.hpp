@@ -86,6 +86,7 @@ class NavEngine {
   nav::Time last_imu_rx_;
   int gnss_satellites_ = -1;  ///< of the last GNSS fix received, for the GGA we send
   double gnss_hdop_ = -1.0;
+  double gnss_geoid_separation_m_ = 0.0;  ///< of the last fix applied; the configured one before any
   bool have_imu_ = false;
 };
 

@@ -83,6 +83,7 @@ struct Epoch {
   bool gnss_in_use = false;
   int gnss_satellites = -1;  ///< of the receiver's last fix, when GNSS is in use
   double gnss_hdop = -1.0;
+  double geoid_separation_m = 0.0;
   ReferenceSolution ref;
   double speed_mps = 0.0;
   std::optional<double> course_deg;
@@ -140,8 +141,11 @@ class Builder {
       if (e_.gnss_in_use && e_.gnss_satellites >= 0 && e_.gnss_satellites <= 99)
         m.satellites = static_cast<std::uint32_t>(e_.gnss_satellites);
       if (e_.gnss_in_use && e_.gnss_hdop >= 0.0 && e_.gnss_hdop <= 99.9) m.hdop = e_.gnss_hdop;
-      m.alt_msl_m = e_.ref.position.h_m;
-      m.geoid_sep_m = 0.0;
+      // MSL altitude = ellipsoidal height - geoid separation (GGA fields 9 and 11, NMEA 0183
+      // v4.11), with the separation the GNSS receiver reported: a client adding them back gets
+      // the ellipsoidal height navd computes.
+      m.alt_msl_m = e_.ref.position.h_m - e_.geoid_separation_m;
+      m.geoid_sep_m = e_.geoid_separation_m;
     }
     put(nmea::encode(m));
   }
@@ -302,6 +306,7 @@ void NmeaComposer::compose(const NavSnapshot& snap, std::optional<std::int64_t> 
   e.gnss_in_use = snap.mode == NavMode::navigating;
   e.gnss_satellites = snap.gnss_satellites;
   e.gnss_hdop = snap.gnss_hdop;
+  e.geoid_separation_m = std::isfinite(snap.gnss_geoid_separation_m) ? snap.gnss_geoid_separation_m : 0.0;
 
   // The time the schedule runs on: UTC when known, else the solution's; without either
   // (not aligned and no UTC) nothing can be due.

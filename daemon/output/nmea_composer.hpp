@@ -25,8 +25,10 @@
 //   - while UTC is unknown, no time-tagged sentence (GGA, RMC, ZDA, GST, PASHR) is sent;
 //     HDT, VTG and PRDID carry no time and still go.
 // Fields:
-//   - GGA altitude: navd has no geoid model, so the altitude field carries the ellipsoidal
-//     height and the geoid separation is 0 (h = altitude + separation still holds).
+//   - GGA altitude: MSL altitude = ellipsoidal height - geoid separation, the separation the
+//     GNSS receiver gave with its last fix (or the sensor's default_geoid_separation_m when it
+//     gave none, and before any fix); navd has no geoid model of its own. altitude +
+//     separation is always the ellipsoidal height navd estimates.
 //     Satellites and HDOP are empty (not ours to claim).
 //   - GST: RMS = horizontal sigma sqrt(sN^2 + sE^2); the filter publishes no N/E
 //     correlation, so the ellipse axes are max/min(sN, sE) oriented 0 or 90 deg true.

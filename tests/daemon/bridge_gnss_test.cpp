@@ -63,6 +63,7 @@ TEST(GnssBridge, GgaToAntennaPositionWithGeoid) {
   EXPECT_DOUBLE_EQ(p.antenna.lat_rad, 43.5 * kDeg);
   EXPECT_DOUBLE_EQ(p.antenna.lon_rad, -10.25 * kDeg);
   EXPECT_DOUBLE_EQ(p.antenna.h_m, 57.5);  // 10 m MSL + 47.5 m geoid above the ellipsoid
+  EXPECT_DOUBLE_EQ(p.geoid_separation_m, 47.5);  // kept with the fix for the MSL altitude navd sends
   EXPECT_EQ(p.fix_quality, 1);
   EXPECT_EQ(p.satellites, 9);
   EXPECT_DOUBLE_EQ(p.hdop, 1.2);
@@ -78,6 +79,7 @@ TEST(GnssBridge, GgaToAntennaPositionWithGeoid) {
   auto g = gga(tod(12, 0, 1.5), 100 * kS);
   g.geoid_sep_m.reset();  // receiver left field 11 empty: the configured separation
   EXPECT_DOUBLE_EQ(a.on_gga(g).value->m.antenna.h_m, 13.0);
+  EXPECT_DOUBLE_EQ(a.on_gga(g).value->m.geoid_separation_m, 3.0);
   g.utc.reset();  // no time field: receive stamp minus latency
   EXPECT_EQ(a.on_gga(g).value->when.source, ValidityTime::Source::rx_minus_latency);
 }

@@ -119,6 +119,9 @@ TEST(E2eNmea, GpsdServesTpvNearTheTruth) {
   const auto& sp = (*now)["sigma_position_ned_m"];
   const double bound_n = kSigmaBound * std::max(sp[0].get<double>(), (*st)["sigma_position_ned_m"][0].get<double>()) + 2.0;
   const double bound_e = kSigmaBound * std::max(sp[1].get<double>(), (*st)["sigma_position_ned_m"][1].get<double>()) + 2.0;
+  // The output's reference point is the IMU's, the truth's too; 3 m for the GNSS height noise.
+  const double bound_d = kSigmaBound * std::max(sp[2].get<double>(), (*st)["sigma_position_ned_m"][2].get<double>()) + 3.0;
+  constexpr double kGeoidSeparationM = 47.0;  // config/sim/default.toml [gnss] geoid_separation_m
   // gpsd reports a TPV at the end of each epoch it detects; navd composes its attitude
   // sentences first in every step so that the epoch never ends with $PASHR, on which gpsd 3.22
   // reports nothing (daemon/output/nmea_composer.cpp, proprietary_first).
@@ -137,6 +140,12 @@ TEST(E2eNmea, GpsdServesTpvNearTheTruth) {
     const double de = (j["lon"].get<double>() - tr->lon_deg) * kDegToRad * kEarthRadiusM * std::cos(tr->lat_deg * kDegToRad);
     EXPECT_LE(std::abs(dn), bound_n) << l;
     EXPECT_LE(std::abs(de), bound_e) << l;
+    // Altitude: gpsd reads navd's GGA as MSL plus the geoid separation the emulated receiver
+    // reports for the place (about 47 m off Livorno), and gives the ellipsoidal height back.
+    ASSERT_TRUE(j.contains("altMSL") && j.contains("altHAE") && j.contains("geoidSep")) << l;
+    EXPECT_NEAR(j["geoidSep"].get<double>(), kGeoidSeparationM, 0.006) << l;
+    EXPECT_NEAR(j["altHAE"].get<double>() - j["altMSL"].get<double>(), kGeoidSeparationM, 0.02) << l;
+    EXPECT_NEAR(j["altHAE"].get<double>(), tr->h_m, bound_d) << l;
     ++checked;
   }
   std::printf("[gpsd] %d positioned TPV reports checked against the truth (bounds N %.2f m, E %.2f m)\n", checked,

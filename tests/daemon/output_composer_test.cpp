@@ -126,6 +126,18 @@ TEST(OutputComposer, NothingBeforeAlignmentButZdaWithUtc) {
   EXPECT_TRUE(fine.count("ZDA"));
 }
 
+TEST(OutputComposer, GgaAltitudeIsMeanSeaLevelWithTheReceiversGeoidSeparation) {
+  // The solution's ellipsoidal height -5 m; the receiver's separation 47.3 m off Livorno: GGA
+  // says MSL -52.3 m and separation 47.3 m, which add back to the ellipsoidal height.
+  auto m = compose_once(NavMode::navigating, all_sentences_1hz(), kUtc0Ns,
+                        [](NavSnapshot& s) { s.gnss_geoid_separation_m = 47.3; });
+  const auto& gga = std::get<nmea::Gga>(m.at("GGA").msg);
+  ASSERT_TRUE(gga.alt_msl_m && gga.geoid_sep_m);
+  EXPECT_NEAR(*gga.alt_msl_m, -52.3, 0.005);
+  EXPECT_NEAR(*gga.geoid_sep_m, 47.3, 0.005);
+  EXPECT_NEAR(*gga.alt_msl_m + *gga.geoid_sep_m, -5.0, 0.01);
+}
+
 TEST(OutputComposer, NavigatingClaimsGnssQuality) {
   auto m = compose_once(NavMode::navigating);
   ASSERT_EQ(m.size(), 8u);

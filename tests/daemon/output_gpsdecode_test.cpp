@@ -2,7 +2,8 @@
 // navd's composed NMEA stream read by a real client: gpsd's `gpsdecode` (gpsd-clients).
 // A vehicle moving north-east at 1.5 m/s for 8 s (GNSS in use, then dead reckoning) goes
 // through NmeaComposer at 100 Hz with real UTC dates; gpsdecode must decode GGA/RMC/GST/ZDA
-// and report TPV positions equal to ours. Skips only when the gpsdecode binary is absent.
+// and report TPV positions equal to ours, and altitudes: MSL with the receiver's geoid
+// separation, ellipsoidal height as navd has it. Skips only when the gpsdecode binary is absent.
 // HDT is left out: gpsdecode 3.22 prints malformed JSON for the ATT it makes of an HDT that
 // follows a GGA/RMC/GST/ZDA epoch ("device":"stdin",,"time":...); our HDT is checked by the
 // drivers' decoder in output_composer_test.cpp.
@@ -63,6 +64,7 @@ TEST(OutputGpsdecode, DecodesOurStreamAndAgrees) {
   s.solution.rpy_rad = nav::Vec3(0, 0, 45 * kDeg);
   s.solution.sigma_position_ned_m = nav::Vec3(1.5, 1.0, 2.0);
   s.solution.sigma_attitude_rad = nav::Vec3(0.01, 0.01, 0.05) * kDeg;
+  s.gnss_geoid_separation_m = 22.6;  // the receiver's, off Sydney
   for (int k = 0; k <= 800; ++k) {  // 8 s at 100 Hz
     const double t = k * 0.01;
     s.mode = t < 4.0 ? NavMode::navigating : NavMode::dead_reckoning;
@@ -84,7 +86,7 @@ TEST(OutputGpsdecode, DecodesOurStreamAndAgrees) {
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
 
   std::ifstream out(out_path);
-  int tpv = 0, tpv_dr = 0, gst = 0;
+  int tpv = 0, tpv_dr = 0, gst = 0, tpv_alt = 0;
   for (std::string line; std::getline(out, line);) {
     const auto j = nlohmann::json::parse(line, nullptr, false);
     ASSERT_TRUE(j.is_object()) << line;
@@ -102,6 +104,14 @@ TEST(OutputGpsdecode, DecodesOurStreamAndAgrees) {
       EXPECT_NEAR(j["lon"].get<double>(), it->second.lon_rad / kDeg, 0.5e-5 / 60 + 1e-9) << line;
       EXPECT_NEAR(j["speed"].get<double>(), 1.5, 0.005 * 1852.0 / 3600.0 + 0.0006) << line;
       EXPECT_NEAR(j["track"].get<double>(), 45.0, 0.0051) << line;
+      // gpsd reads GGA's MSL altitude and separation and gives the ellipsoidal height back as
+      // altHAE (2 decimals in our text).
+      if (j.contains("altMSL") || j.contains("altHAE")) {
+        ++tpv_alt;
+        EXPECT_NEAR(j.value("altMSL", 1e9), it->second.h_m - 22.6, 0.006) << line;
+        EXPECT_NEAR(j.value("altHAE", 1e9), it->second.h_m, 0.011) << line;
+        EXPECT_NEAR(j.value("geoidSep", 1e9), 22.6, 0.006) << line;
+      }
     } else if (cls == "GST") {
       ++gst;
       EXPECT_NEAR(j["rms"].get<double>(), std::hypot(1.5, 1.0), 0.0051) << line;
@@ -118,6 +128,7 @@ TEST(OutputGpsdecode, DecodesOurStreamAndAgrees) {
   // Epochs at 1..8 s (the first call only sets the schedule); gpsd reports a TPV when the
   // epoch's time changes, so the last one may stay pending.
   EXPECT_GE(tpv, 6);
+  EXPECT_GE(tpv_alt, 6) << "gpsd reported no altitude";
   EXPECT_GE(tpv_dr, 2);
   EXPECT_EQ(gst, 8);
 }

@@ -195,7 +195,7 @@ TEST_F(WireExport, NmeaDecodesToTheGnssCsv) {
       EXPECT_NEAR(gga->position->lon_deg, g[2], kLatLonTol);
       EXPECT_NEAR(rmc->position->lat_deg, g[1], kLatLonTol);
       EXPECT_NEAR(rmc->position->lon_deg, g[2], kLatLonTol);
-      // Altitude (MSL with geoid separation 0 = ellipsoidal height): 2 decimals (0.005 m) + CSV
+      // Altitude (MSL + the scenario's geoid separation = ellipsoidal height): 2 decimals (0.005 m) + CSV
       // 4 decimals (5e-5 m).
       ASSERT_TRUE(gga->alt_msl_m && gga->geoid_sep_m);
       EXPECT_NEAR(*gga->alt_msl_m + *gga->geoid_sep_m, g[3], 0.005 + 5e-5 + 1e-9);

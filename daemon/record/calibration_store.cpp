@@ -2,13 +2,14 @@
 #include "daemon/record/calibration_store.hpp"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
+#include <optional>
+#include <string>
 #include <system_error>
 
 #include "daemon/record/calibration_toml.hpp"
@@ -36,18 +37,61 @@ bool write_all(int fd, const std::string& text) {
   return true;
 }
 
-/// Temp files of earlier saves (any pid) that a kill left behind.
+/// The pid in a temp file name of ours ("<target>.tmp-<pid>"), if it is one.
+std::optional<pid_t> temp_pid(const std::string& name, const std::string& prefix) {
+  if (!name.starts_with(prefix) || name.size() == prefix.size() || name.size() - prefix.size() > 9) return std::nullopt;
+  pid_t pid = 0;
+  for (std::size_t i = prefix.size(); i < name.size(); ++i) {
+    if (name[i] < '0' || name[i] > '9') return std::nullopt;
+    pid = pid * 10 + (name[i] - '0');
+  }
+  return pid > 0 ? std::optional<pid_t>(pid) : std::nullopt;
+}
+
+/// Temp files of earlier saves that a kill left behind: only names this store makes
+/// (<target>.tmp-<pid>) and only of a process that is gone, so a user's file that happens to
+/// share the prefix and a save in progress elsewhere are left alone.
 void remove_stale_temps(const std::filesystem::path& target, const std::filesystem::path& keep) {
   const std::string prefix = target.filename().string() + std::string(kTempInfix);
   std::error_code ec;
   const auto dir = target.has_parent_path() ? target.parent_path() : std::filesystem::path(".");
   for (std::filesystem::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
     const auto& p = it->path();
-    if (p != keep && p.filename().string().starts_with(prefix)) {
-      std::error_code e2;
-      std::filesystem::remove(p, e2);
+    if (p == keep) continue;
+    const std::optional<pid_t> pid = temp_pid(p.filename().string(), prefix);
+    if (!pid || (*pid != ::getpid() && !(::kill(*pid, 0) != 0 && errno == ESRCH))) continue;
+    std::error_code e2;
+    if (std::filesystem::is_regular_file(it->symlink_status(e2))) std::filesystem::remove(p, e2);
+  }
+}
+
+/// The whole file, or why not: a read error is reported, never taken for an empty file.
+std::optional<std::string> read_whole(const std::string& path, std::string* error) {
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+  if (fd < 0) {
+    *error = errno_text(path + ": cannot open", errno);
+    return std::nullopt;
+  }
+  std::string text;
+  char buf[16384];
+  for (;;) {
+    const ssize_t n = ::read(fd, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n < 0) {
+      *error = errno_text(path + ": cannot read", errno);
+      ::close(fd);
+      return std::nullopt;
+    }
+    if (n == 0) break;
+    text.append(buf, static_cast<std::size_t>(n));
+    if (text.size() > kMaxFileBytes) {
+      *error = path + ": too large (grew while being read)";
+      ::close(fd);
+      return std::nullopt;
     }
   }
+  ::close(fd);
+  return text;
 }
 
 }  // namespace
@@ -100,14 +144,9 @@ LoadResult load_calibration(const std::string& path, const StoreLimits& limits) 
     result.message = path + (ec ? ": " + ec.message() : ": too large (" + std::to_string(size) + " bytes)");
     return result;
   }
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream text;
-  text << in.rdbuf();
-  if (!in) {
-    result.message = errno_text(path + ": cannot read", errno);
-    return result;
-  }
-  return from_toml(text.str(), path, limits);
+  const std::optional<std::string> text = read_whole(path, &result.message);
+  if (!text) return result;
+  return from_toml(*text, path, limits);
 }
 
 SaveResult save_calibration(const std::string& path, const StoredCalibration& stored, std::size_t max_history) {

@@ -3,6 +3,9 @@
 // accept -> entry mapping, and every kind of bad file loading as nothing with a reason.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <cmath>
 #include <limits>
 
@@ -234,17 +237,43 @@ TEST(Store, GarbageFilesOnDisk) {
   EXPECT_NE(r.message.find("not a regular file"), std::string::npos) << r.message;
 }
 
-TEST(Store, TempFilesAreIgnoredAndCleanedBySave) {
+/// The pid of a process that has exited (reaped: nobody holds it now).
+pid_t gone_pid() {
+  const pid_t pid = ::fork();
+  if (pid == 0) ::_exit(0);
+  int st = 0;
+  ::waitpid(pid, &st, 0);
+  return pid;
+}
+
+TEST(Store, SaveCleansOnlyItsOwnStaleTempFiles) {
   TempDir dir;
   const std::string path = CalibrationStore::path_in(dir.str());
   ASSERT_TRUE(save_calibration(path, sample_store(2)).ok);
-  test::write_bytes(path + ".tmp-99999", {'x', '='});
+  // Left behind by a killed save: ours (the name a save makes) and its process is gone.
+  const std::string stale = path + ".tmp-" + std::to_string(gone_pid());
+  test::write_bytes(stale, {'x', '='});
+  // Not ours to remove: a save in progress in a live process, and files that only share the prefix.
+  const std::string live = path + ".tmp-" + std::to_string(::getppid());
+  const std::string user_copy = path + ".tmp-backup", odd = path + ".tmp-12ab";
+  for (const std::string& f : {live, user_copy, odd}) test::write_bytes(f, {'k', '='});
   test::write_bytes(dir.path() / "unrelated.toml", {'a'});
-  ASSERT_TRUE(load_calibration(path).stored);
+  ASSERT_TRUE(load_calibration(path).stored);  // temp files are never read
   ASSERT_TRUE(save_calibration(path, sample_store(3)).ok);
-  EXPECT_FALSE(std::filesystem::exists(path + ".tmp-99999"));
+  EXPECT_FALSE(std::filesystem::exists(stale));
+  for (const std::string& f : {live, user_copy, odd}) EXPECT_TRUE(std::filesystem::exists(f)) << f;
   EXPECT_TRUE(std::filesystem::exists(dir.path() / "unrelated.toml"));
   EXPECT_EQ(load_calibration(path).stored->history.size(), 3u);
+}
+
+TEST(Store, AReadErrorIsDetectedNotTakenForAnEmptyFile) {
+  // A regular file that cannot be read: /proc/self/clear_refs is write-only; root opens it
+  // (no permission check) and read() then fails (EINVAL). Without root the open fails.
+  const std::string path = "/proc/self/clear_refs";
+  if (!std::filesystem::is_regular_file(path)) GTEST_SKIP() << path << " is not a regular file here";
+  const LoadResult r = load_calibration(path);
+  EXPECT_FALSE(r.stored);
+  EXPECT_NE(r.message.find(::geteuid() == 0 ? "cannot read" : "cannot open"), std::string::npos) << r.message;
 }
 
 TEST(Store, SaveErrorsAreReturnedNotThrown) {

@@ -28,6 +28,7 @@
 #include "daemon/control/store_entries.hpp"
 #include "daemon/core/latency_stats.hpp"
 #include "daemon/core/nav_thread.hpp"
+#include "daemon/core/position_wait.hpp"
 #include "daemon/core/sensor_channel.hpp"
 #include "daemon/log/log.hpp"
 #include "daemon/notify/notifier.hpp"
@@ -90,7 +91,8 @@ class Daemon final : public ControlHandler, public NavInputSink {
         slow_timer_(io_),
         watchdog_timer_(io_),
         notify_sd_(io_),
-        pinger_(0) {}
+        pinger_(0),
+        position_wait_(cfg.start.wait_for_position_s) {}
 
   ~Daemon() override {
     if (notify_sd_.is_open()) static_cast<void>(notify_sd_.release());  // NavThread owns the eventfd
@@ -124,6 +126,7 @@ class Daemon final : public ControlHandler, public NavInputSink {
   void arm_telemetry();
   void arm_slow();
   void arm_watchdog();
+  void check_position_wait();
   void on_reply(const EngineReply& r);
   void persist_accept(const EngineReply& r, nlohmann::json& result);
   void persist_set(const EngineReply& r, nlohmann::json& result);
@@ -152,6 +155,7 @@ class Daemon final : public ControlHandler, public NavInputSink {
   std::int64_t last_latency_report_ns_ = 0;
   std::uint64_t nmea_overflows_reported_ = 0;
   notify::WatchdogPinger pinger_;
+  PositionWait position_wait_;
   struct Waiting {
     protocol::Request request;
     ReplyCallback done;
@@ -534,12 +538,30 @@ void Daemon::arm_slow() {
     }
     if (recorder_.recording()) recorder_.flush();
     track_transports();
+    check_position_wait();
     if (const std::uint64_t lost = nav_.nmea_overflows(); lost > nmea_overflows_reported_) {
       log::warn("NMEA output: {} steps' sentences lost (I/O thread too slow to take them)", lost - nmea_overflows_reported_);
       nmea_overflows_reported_ = lost;
     }
     arm_slow();
   });
+}
+
+void Daemon::check_position_wait() {
+  static constexpr const char* kNoPosition =
+      "no position to align at: no GNSS fix received and no [start] lat_deg/lon_deg configured; navd cannot align";
+  const double waited_s = static_cast<double>(time_.now() - started_ns_) * 1e-9;
+  switch (position_wait_.update(nav_.snapshot().has_position, waited_s)) {
+    case PositionWait::Event::none: break;
+    case PositionWait::Event::warn:
+      log::warn("{} (waited {:.0f} s, [start] wait_for_position_s)", kNoPosition, waited_s);
+      daemon_warnings_.push_back(kNoPosition);
+      break;
+    case PositionWait::Event::resolved:
+      log::info("position to align at received after {:.0f} s", waited_s);
+      std::erase(daemon_warnings_, std::string(kNoPosition));
+      break;
+  }
 }
 
 void Daemon::arm_watchdog() {

@@ -104,7 +104,7 @@ BridgeResult<Bridged<nav::GnssPosition>> GnssAssembler::on_gga(const nmea::Gga& 
   p.geoid_separation_m = sep_m;
 
   double sh = noise_.sigma_horizontal_m, sv = noise_.sigma_vertical_m;
-  if (opt_.scale_sigma_by_hdop && p.hdop > 1.0) {
+  if (noise_.scale_sigma_by_hdop && p.hdop > 1.0) {
     sh *= p.hdop;
     sv *= p.hdop;
   }

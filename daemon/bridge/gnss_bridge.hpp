@@ -14,7 +14,7 @@
 //     GGA's or the one before and which is at most gst_max_age_s older (UTC and receive stamp).
 //     GST usually follows its GGA, so at 1 Hz this is the previous epoch's: the receiver's
 //     accuracy changes slowly next to one epoch. Without one: the configured sigma_horizontal_m /
-//     sigma_vertical_m, multiplied by max(1, HDOP) when scale_sigma_by_hdop (the configured
+//     sigma_vertical_m, multiplied by max(1, HDOP) when [sensor.gnss] scale_sigma_by_hdop (the configured
 //     values then mean "at HDOP 1"; off by default). Each sigma is floored at min_sigma_m: RTK
 //     receivers print 0.00, which would be an infinite weight.
 //   - time hint utc_time_of_day from the GGA's UTC (rx_minus_latency when the field is empty).
@@ -56,7 +56,6 @@ struct GnssOutput {
 };
 
 struct GnssAssemblerOptions {
-  bool scale_sigma_by_hdop = false;
   double min_sigma_m = 0.01;
 };
 

@@ -54,6 +54,8 @@ struct GnssNoiseOptions {
   double min_speed_for_course_mps = 0.5;  ///< below: course is noise, velocity not used
   double gst_max_age_s = 2.0;        ///< a GST older than this no longer sets the GGA sigma
   double default_geoid_separation_m = 0.0;  ///< when GGA omits it
+  /// Without a GST: the configured sigma times max(1, HDOP) (the values then mean "at HDOP 1").
+  bool scale_sigma_by_hdop = false;
 };
 
 struct DvlOptions {

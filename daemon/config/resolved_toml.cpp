@@ -192,6 +192,7 @@ void write_sensor(TomlWriter& w, const SensorOptions& s, const nav::NavigatorCon
       w.key("min_speed_for_course_mps", s.gnss.min_speed_for_course_mps);
       w.key("gst_max_age_s", s.gnss.gst_max_age_s);
       w.key("default_geoid_separation_m", s.gnss.default_geoid_separation_m);
+      w.key("scale_sigma_by_hdop", s.gnss.scale_sigma_by_hdop);
       w.key("bias_sigma_horizontal_m", nav.gnss.bias_sigma_horizontal_m);
       w.key("bias_sigma_vertical_m", nav.gnss.bias_sigma_vertical_m);
       w.key("bias_tau_s", nav.gnss.bias_tau_s);

@@ -144,6 +144,7 @@ void read_gnss(TableReader t, SensorOptions& s, SensorNavParts& n) {
   t.real("min_speed_for_course_mps", s.gnss.min_speed_for_course_mps, Range::non_negative());
   t.real("gst_max_age_s", s.gnss.gst_max_age_s, Range::positive());
   t.real("default_geoid_separation_m", s.gnss.default_geoid_separation_m, Range::closed(-200.0, 200.0));
+  t.boolean("scale_sigma_by_hdop", s.gnss.scale_sigma_by_hdop);
   t.real("bias_sigma_horizontal_m", n.gnss.bias_sigma_horizontal_m, Range::non_negative());
   t.real("bias_sigma_vertical_m", n.gnss.bias_sigma_vertical_m, Range::non_negative());
   t.real("bias_tau_s", n.gnss.bias_tau_s, Range::positive());

@@ -257,6 +257,7 @@ void NavEngine::fill(NavSnapshot& s) const {
   s.imu_t_rx_ns = last_imu_rx_.ns;
   s.gnss_satellites = gnss_satellites_;
   s.gnss_hdop = gnss_hdop_;
+  s.has_position = known_position_.has_value();
   s.gnss_geoid_separation_m = gnss_geoid_separation_m_;
 }
 

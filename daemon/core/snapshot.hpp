@@ -47,6 +47,7 @@ struct NavSnapshot {
   double step_time_max_us = 0.0; ///< longest propagate+updates over the last second
   int gnss_satellites = -1;      ///< satellites used by the last GNSS fix applied (-1: not reported)
   double gnss_hdop = -1.0;       ///< its HDOP (-1: not reported)
+  bool has_position = false;     ///< a position to align at is known (a GNSS fix or [start])
   /// Geoid above the ellipsoid for the MSL altitude navd sends: the last GNSS fix's (the
   /// receiver's, or the configured default_geoid_separation_m when it gave none), the first
   /// GNSS sensor's configured value before any fix.

@@ -135,7 +135,9 @@ TEST(GnssBridge, GstOfTheSameOrPreviousSecondSetsSigma) {
 }
 
 TEST(GnssBridge, HdopScalingOfTheConfiguredSigma) {
-  const GnssAssembler a(gnss(), navd::GnssAssemblerOptions{.scale_sigma_by_hdop = true});
+  navd::SensorOptions s = gnss();
+  s.gnss.scale_sigma_by_hdop = true;  // [sensor.gnss] scale_sigma_by_hdop
+  const GnssAssembler a(s);
   auto g = gga(tod(0, 0, 0), 0);
   g.hdop = 2.5;
   EXPECT_EQ(a.on_gga(g).value->m.sigma_ned_m, nav::Vec3(5.0, 5.0, 10.0));

@@ -252,6 +252,7 @@ port = 5017
 [sensor.gnss]
 heading_offset_deg = 90.0
 bias_sigma_horizontal_m = 1.5
+scale_sigma_by_hdop = true
 
 [[sensor]]
 name = "spare-gnss"
@@ -293,6 +294,8 @@ socket_mode = 0o600
   EXPECT_EQ(c.sensors[4].transport.host, "0.0.0.0");  // udp binds to any address by default
   EXPECT_NEAR(c.nav.gnss.heading_offset_rad, M_PI / 2, 1e-12);
   EXPECT_DOUBLE_EQ(c.nav.gnss.bias_sigma_horizontal_m, 1.5);  // from the enabled GNSS only
+  EXPECT_TRUE(c.sensors[4].gnss.scale_sigma_by_hdop);
+  EXPECT_FALSE(c.sensors[5].gnss.scale_sigma_by_hdop);  // off by default
   EXPECT_NEAR(*c.start.lat_rad, 43.7 * kDeg, 1e-15);
   EXPECT_DOUBLE_EQ(c.nav.gate_probability_by_kind[3], 1.0);
   EXPECT_EQ(c.control.socket_mode, 0600u);

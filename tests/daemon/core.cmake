@@ -7,6 +7,13 @@ add_executable(daemon_core_test
 target_link_libraries(daemon_core_test PRIVATE navd_core sim GTest::gtest_main navd_warnings)
 gtest_discover_tests(daemon_core_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS daemon)
 
+# [start] wait_for_position_s: the rule and navd saying it cannot align.
+add_executable(daemon_position_wait_test "${CMAKE_CURRENT_LIST_DIR}/core_position_wait_test.cpp")
+target_link_libraries(daemon_position_wait_test PRIVATE navd_core GTest::gtest_main navd_warnings)
+target_compile_definitions(daemon_position_wait_test PRIVATE NAVD_EXE="$<TARGET_FILE:navd>")
+add_dependencies(daemon_position_wait_test navd)
+gtest_discover_tests(daemon_position_wait_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS daemon)
+
 # The time base of navd (daemon/app/time_base.hpp), header-only.
 add_executable(daemon_time_base_test "${CMAKE_CURRENT_LIST_DIR}/time_base_test.cpp")
 target_link_libraries(daemon_time_base_test PRIVATE navd_app GTest::gtest_main navd_warnings)

@@ -59,6 +59,7 @@ Aligner::Result Aligner::coarse_result() const {
   r.state.position = have_gnss_position_ ? last_gnss_.antenna : position_;
   r.sigma_position_ned_m = have_gnss_position_ ? Vec3(last_gnss_.sigma_ned_m)
                                                : Vec3::Constant(cfg_.alignment.moored_position_sigma_m);
+  r.position_from_gnss = have_gnss_position_;
   // A floor on each attitude sigma keeps the filter from over-trusting a coarse solution whose
   // error budget leaves out wave residuals and unmodelled sensor errors.
   const Vec3 floor(0.02 * kDegToRad, 0.02 * kDegToRad, 0.1 * kDegToRad);

@@ -30,6 +30,8 @@ class Aligner {
     Vec3 sigma_position_ned_m;
     Vec3 sigma_velocity_ned_mps;
     Vec3 sigma_attitude_rad;
+    /// The position is a GNSS fix's: it carries that fix's time-correlated error.
+    bool position_from_gnss = false;
   };
 
   explicit Aligner(const NavigatorConfig& cfg);

@@ -310,6 +310,16 @@ void EskfCore::inflate_position_covariance(const Vec3& var_ned_m2) {
   P_.diagonal().segment<3>(kPos) += var_ned_m2.cwiseMax(0.0);
 }
 
+void EskfCore::correlate_position_with_gnss_bias() {
+  if (!gnss_bias_estimated_) return;
+  flush_covariance();
+  for (int i = 0; i < 3; ++i) {
+    const double var_b = P_(kGnssBias + i, kGnssBias + i);
+    P_(kPos + i, kPos + i) += var_b;
+    P_(kPos + i, kGnssBias + i) = P_(kGnssBias + i, kPos + i) = -var_b;
+  }
+}
+
 void EskfCore::inflate_velocity_covariance(const Vec3& var_ned_m2ps2) {
   flush_covariance();
   P_.diagonal().segment<3>(kVel) += var_ned_m2ps2.cwiseMax(0.0);

@@ -50,6 +50,11 @@ class EskfCore {
   UpdateResult update(const Linearized<M>& m, double gate);
   /// Adds var_ned to the position error variances (covariance reset before re-acquiring GNSS).
   void inflate_position_covariance(const Vec3& var_ned_m2);
+  /// The position was just set from a GNSS fix (z = p + b + n, p_est = z): its error is -(b + n),
+  /// so with the time-correlated GNSS error b as a state, P_pp gains var(b) and P_pb = -var(b).
+  /// Without this the filter takes the fix's white sigma for the position's and pins the
+  /// position to the bias it happened to have (overconfident by sigma_b / sigma_n).
+  void correlate_position_with_gnss_bias();
 
   // Calibration-state control (used by the CalibrationManager).
   void set_calibration(const DvlCalibration& cal);  ///< value and diagonal P; cross terms zeroed

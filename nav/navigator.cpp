@@ -132,6 +132,7 @@ StepStatus Navigator::propagate(const ImuSample& s) {
       const Aligner::Result a = aligner_->coarse_result();
       eskf_->reset(a.state, a.sigma_position_ned_m, a.sigma_velocity_ned_mps, a.sigma_attitude_rad, Vec3::Zero(),
                    Vec3::Zero());
+      if (a.position_from_gnss) eskf_->correlate_position_with_gnss_bias();
       solution_.phase = AlignPhase::Fine;
     }
     solution_.t = s.t;

@@ -3,6 +3,8 @@
 // calibration converging inside its sigma, gating, refusal of NaN/inf, latency handling.
 #include <gtest/gtest.h>
 
+#include <Eigen/Eigenvalues>
+
 #include "nav/chi_square.hpp"
 #include "nav/eskf.hpp"
 #include "simple_scenario.hpp"
@@ -520,3 +522,38 @@ TEST(FilterTiming, DvlTimeOffsetUnobservableInASteadyTurnStaysHonest) {
   EXPECT_GT(s.sigma_dvl_time_offset_s, 0.05);
   EXPECT_LT(std::fabs(s.dvl_time_offset_s - 0.1), 3.0 * s.sigma_dvl_time_offset_s) << s.dvl_time_offset_s;
 }
+
+namespace nav {
+namespace {
+
+/// A filter positioned from a GNSS fix, as alignment does, and the same fix applied again.
+double north_sigma_after_same_fix(bool correlate) {
+  NavigatorConfig cfg;
+  cfg.gnss.bias_sigma_horizontal_m = 10.0;
+  cfg.gnss.bias_sigma_vertical_m = 15.0;
+  EskfCore f(cfg);
+  NavState s;
+  s.position = Geodetic{43.5 * kDegToRad, 10.2 * kDegToRad, 0.0};
+  f.reset(s, Vec3::Constant(1.0), Vec3::Constant(0.1), Vec3::Constant(0.01), Vec3::Zero(), Vec3::Zero());
+  if (correlate) f.correlate_position_with_gnss_bias();
+  GnssPosition z;
+  z.antenna = s.position;
+  z.sigma_ned_m = Vec3(1.0, 1.0, 1.5);
+  EXPECT_TRUE(f.update(gnss_position_model(f.nominal(), z, cfg.gnss), 1.0).ok());
+  const Eigen::SelfAdjointEigenSolver<StateMat> eig(f.P());
+  EXPECT_GT(eig.eigenvalues().minCoeff(), -1e-9) << "P stays positive semi-definite";
+  return std::sqrt(f.P()(sx::kPos, sx::kPos));
+}
+
+TEST(FilterGnssBias, PositionFromAFixCarriesTheFixsCorrelatedError) {
+  // A fix z = p + b + n (b: the 10 m time-correlated error, n: the 1 m white noise) sets the
+  // position: its error is -(b + n). Seeing the same fix again tells nothing new, so the
+  // position stays uncertain by ~sigma_b; taken as independent of b, the filter would claim the
+  // white 1 m after one more fix and stay pinned to the bias it happened to have at alignment
+  // (in navd on the realistic vehicle: 6-8 sigma off for the whole run).
+  EXPECT_GT(north_sigma_after_same_fix(true), 9.0);
+  EXPECT_LT(north_sigma_after_same_fix(false), 1.0);
+}
+
+}  // namespace
+}  // namespace nav

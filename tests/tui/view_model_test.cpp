@@ -256,6 +256,12 @@ TEST(TuiConvergenceEta, TimeAndDistanceToGoFromTheSigmaTrendOfASyntheticHistory)
     EXPECT_NEAR(t + x.remaining_s, 594.0, 0.5) << t;
   }
 
+  // At rest (a vehicle held while collecting) the time only: no "~0 m".
+  SyntheticRun held(200.0);
+  held.cal.manoeuvre.distance_m = 0.0;
+  held.cal.manoeuvre.speed_mps = 0.0;
+  EXPECT_FALSE(std::isfinite(estimate_convergence(held.store, held.cal).remaining_m));
+
   // On screen: the bar, its percent, the time and distance to go and which parameter.
   Harness h;
   h.play(h.run.first_collecting + 5);

@@ -13,6 +13,8 @@ namespace {
 // Information that grew by less than this fraction over the fitted span is not growing: the
 // manoeuvre adds nothing to that parameter (sigma flat).
 constexpr double kMinGrowth = 0.01;
+// Below this mean speed while collecting the vehicle is held, not manoeuvring.
+constexpr double kMinPace_mps = 0.1;
 
 struct Trend {
   bool enough = false;
@@ -110,8 +112,9 @@ ConvergenceEta estimate_convergence(const PlotStore& store, const protocol::Cali
   e.state = ConvergenceEta::State::converging;
   e.remaining_s = longest;
   const protocol::Manoeuvre& m = c.manoeuvre;
+  // A distance only at a pace that moves the vehicle (at rest the time is all there is to say).
   const double pace_mps = m.collecting_s > 0.0 && m.distance_m > 0.0 ? m.distance_m / m.collecting_s : m.speed_mps;
-  if (std::isfinite(pace_mps) && pace_mps > 0.0) e.remaining_m = longest * pace_mps;
+  if (std::isfinite(pace_mps) && pace_mps >= kMinPace_mps) e.remaining_m = longest * pace_mps;
   const double collected_s = std::isfinite(m.collecting_s) && m.collecting_s > 0.0 ? m.collecting_s : 0.0;
   e.fraction = collected_s + longest > 0.0 ? std::min(collected_s / (collected_s + longest), 0.99) : 0.0;
   return e;

@@ -27,7 +27,7 @@ struct ConvergenceEta {
     converged,
   } state = State::not_collecting;
   double remaining_s = protocol::kUnknown;  ///< until the last required sigma reaches its threshold
-  double remaining_m = protocol::kUnknown;  ///< the same at the manoeuvre's mean speed so far
+  double remaining_m = protocol::kUnknown;  ///< the same at the manoeuvre's mean speed so far (unknown at rest)
   double fraction = 0.0;                    ///< 0..1 on the time scale; 1 only when converged
   std::size_t limiting = 4;                 ///< the parameter that takes longest (0..3), 4: none
 };

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: Apache-2.0
-// Load on navd's servers (issue 8, section 3): 50 clients on the NMEA TCP server and 20 on the
+// Load on navd's servers: 50 clients on the NMEA TCP server and 20 on the
 // control socket for 60 s of wall time at speed 1 (real time), some of them never reading,
 // written here as plain sockets in one poll loop (70 processes would load the machine more than
 // navd does). The load starts once navd navigates, so the NMEA clients get the full sentence set
@@ -9,14 +9,20 @@
 // heading sigma (kQuickAlignmentHeadingSigmaDeg, ~60 s); the test measures the servers, not the
 // alignment, and its position check is against the sigma navd reports.
 // NAVD_E2E_LOAD_SPEED=N (up to 20) runs the same load with N times the traffic per wall second.
-//   NMEA: 40 clients read, 10 never read (navd drops one at its backlog bound, 64 KiB).
+//   NMEA: 40 clients read, 10 never read. navd drops a client once its backlog passes 64 KiB;
+//   at speed 1 a silent client is offered ~140 KiB in 60 s (~34 sentences/s), about what the
+//   kernel's loopback socket buffers hold plus that backlog, so it may or may not be dropped
+//   within the window (none was in the runs measured; more traffic per second, NAVD_E2E_LOAD_SPEED,
+//   fills it sooner).
 //   Control: 5 subscribe to telemetry and read it, 5 subscribe and never read (dropped at the
-//   1 MiB subscriber backlog), 5 ask for the status every 2 s and read the replies, 5 connect
-//   and do nothing.
+//   1 MiB subscriber backlog, not counted in the status), 5 ask for the status every 2 s and
+//   read the replies, 5 connect and do nothing.
 // Asserted: the navigation is unaffected (no IMU queue overflow, no IMU gap, mode navigating,
-// position within kSigmaBound sigma of the truth), every reading client receives throughout
-// (sentences / telemetry / replies in each 10 s window), navd's RSS bounded. The nav step's
-// longest time is printed, not asserted (wall-clock timing on a shared machine).
+// position within kSigmaBound sigma of the truth and the absolute GNSS bound), every reading
+// client receives throughout (sentences / telemetry / replies in each 10 s window) and is never
+// closed, navd drops NMEA clients only among the silent ones (dropped <= 10, >= 40 connected at
+// the end), navd's RSS bounded. The nav step's longest time is printed, not asserted
+// (wall-clock timing on a shared machine).
 #include <gtest/gtest.h>
 
 #include <sys/un.h>
@@ -204,6 +210,7 @@ TEST(E2eLoad, SeventyClientsLeaveNavigationAndReadersUnaffected) {
   EXPECT_EQ(u64(imu1, "queue_overflows"), u64(imu0, "queue_overflows"));
   EXPECT_EQ(after->value("mode", ""), "navigating") << after->dump();
   EXPECT_EQ(position_outside_sigma(sys, *after, 2.0), "");  // 2 m: see e2e_alignment_test.cpp
+  EXPECT_EQ(position_outside_absolute(sys, *after), "");
 
   // Memory bounded: what navd may hold for these clients is its per-client backlog bounds
   // (config: 1 MiB per control subscriber, 64 KiB per NMEA client; the silent ones fill theirs),
@@ -219,6 +226,9 @@ TEST(E2eLoad, SeventyClientsLeaveNavigationAndReadersUnaffected) {
     nmea_dropped1 += u64(o, "dropped_clients");
   }
   for (const auto& o : (*before)["outputs"]) nmea_dropped0 += u64(o, "dropped_clients");
+  // Only silent clients are ever dropped: every reader is still connected at the end.
+  EXPECT_LE(nmea_dropped1 - nmea_dropped0, static_cast<std::uint64_t>(kNmeaSilent));
+  EXPECT_GE(nmea_clients, static_cast<std::uint64_t>(kNmeaReaders));
   std::printf("[load] %d s at speed %g after alignment at %.0f s wall; NMEA clients connected at the end %llu "
               "(dropped %llu), sentences read %ld by %d readers, telemetry lines %ld by %d subscribers, replies %ld "
               "by %d requesters; RSS %ld -> %ld KiB (bound %ld); step_time_max_us max %.0f; mode %s, error %.2f m, "

@@ -41,6 +41,11 @@ add_subdirectory(protocol)
 add_subdirectory(daemon)
 add_subdirectory(tui)
 
+# The install rules the Debian packages (debian/) are built from, and the manual pages
+# generated from the programs' --help (before the tests, which render them).
+include(cmake/install.cmake)
+include(cmake/manpages.cmake)
+
 if(NAVD_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
@@ -51,7 +56,3 @@ if(NAVD_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
 
-# Manual pages generated from the programs' --help, and the install rules the Debian packages
-# (debian/) are built from.
-include(cmake/manpages.cmake)
-include(cmake/install.cmake)

@@ -7,7 +7,7 @@ if(NOT NAVD_BUILD_MANPAGES)
   return()
 endif()
 find_program(NAVD_HELP2MAN help2man REQUIRED)
-include(GNUInstallDirs)
+include(GNUInstallDirs)  # after cmake/install.cmake chose the prefix
 
 set(NAVD_MAN_DIR ${PROJECT_BINARY_DIR}/man)
 set(navd_man_pages "")

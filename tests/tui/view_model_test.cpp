@@ -274,6 +274,26 @@ TEST(TuiConvergenceEta, TimeAndDistanceToGoFromTheSigmaTrendOfASyntheticHistory)
   expect_fits(s.frame);
 }
 
+TEST(TuiConvergenceEta, AThresholdThatNavdTightensIsFollowed) {
+  // Gamma's sigma as before, but navd tightens its threshold so that (threshold/sigma)^2 =
+  // 0.01 (1 + t/12): sigma meets it at 1188 s, not at the 594 s a fixed threshold would say.
+  SyntheticRun run(200.0);
+  for (ParamPoint& q : run.store.params[2]) q.threshold = std::sqrt(0.01 * (1.0 + q.t_s / 12.0)) * q.sigma;
+  run.cal.parameters[2].threshold = run.store.params[2].back().threshold;
+  const ConvergenceEta e = estimate_convergence(run.store, run.cal);
+  ASSERT_EQ(e.state, ConvergenceEta::State::converging);
+  EXPECT_EQ(e.limiting, 2u);
+  EXPECT_NEAR(e.remaining_s, 1188.0 - 200.0, 0.5);
+  EXPECT_NEAR(e.fraction, 200.0 / 1188.0, 1e-3);
+  // Telemetry keeps each sample's threshold for this (navd's history does not carry one).
+  PlotStore store;
+  protocol::Status st = test::converged_status();
+  st.calibration.state = "collecting";
+  append(store, st);
+  ASSERT_FALSE(store.params[2].empty());
+  EXPECT_EQ(store.params[2].back().threshold, st.calibration.parameters[2].threshold);
+}
+
 TEST(TuiConvergenceEta, NoTrendYetAStalledSigmaAndConvergenceAreSaid) {
   SyntheticRun early(5.0);  // six samples over five seconds: no trend yet
   ConvergenceEta e = estimate_convergence(early.store, early.cal);

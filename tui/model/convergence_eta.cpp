@@ -18,30 +18,33 @@ constexpr double kMinPace_mps = 0.1;
 
 struct Trend {
   bool enough = false;
-  double slope_per_s = 0.0;  ///< d(1/sigma^2)/dt
+  double slope_per_s = 0.0;  ///< d(threshold^2/sigma^2)/dt
   double span_s = 0.0;
 };
 
-// Least-squares slope of 1/sigma^2 against time over the last kEtaWindow_s of `pts`.
-Trend information_trend(const std::vector<ParamPoint>& pts) {
+// Least-squares slope of the information ratio (threshold/sigma)^2 against time over the last
+// kEtaWindow_s of `pts`: 1/sigma^2 scaled by the threshold of its time (`threshold_now` where a
+// sample has none), so a threshold that navd tightens as it goes slows the estimate down.
+Trend ratio_trend(const std::vector<ParamPoint>& pts, double threshold_now) {
   Trend tr;
   if (pts.empty()) return tr;
   const double t_end = pts.back().t_s;
-  double n = 0, st = 0, si = 0, stt = 0, sti = 0, t_first = t_end;
+  double n = 0, st = 0, sq = 0, stt = 0, stq = 0, t_first = t_end;
   for (auto it = pts.rbegin(); it != pts.rend() && it->t_s >= t_end - kEtaWindow_s; ++it) {
     if (!(std::isfinite(it->sigma) && it->sigma > 0.0 && std::isfinite(it->t_s))) continue;
-    const double t = it->t_s - t_end, info = 1.0 / (it->sigma * it->sigma);
+    const double thr = std::isfinite(it->threshold) && it->threshold > 0.0 ? it->threshold : threshold_now;
+    const double t = it->t_s - t_end, q = thr * thr / (it->sigma * it->sigma);
     n += 1;
     st += t;
-    si += info;
+    sq += q;
     stt += t * t;
-    sti += t * info;
+    stq += t * q;
     t_first = it->t_s;
   }
   const double den = n * stt - st * st;
   if (n < static_cast<double>(kEtaMinSamples) || t_end - t_first < kEtaMinSpan_s || !(den > 0.0)) return tr;
   tr.enough = true;
-  tr.slope_per_s = (n * sti - st * si) / den;
+  tr.slope_per_s = (n * stq - st * sq) / den;
   tr.span_s = t_end - t_first;
   return tr;
 }
@@ -75,17 +78,18 @@ ConvergenceEta estimate_convergence(const PlotStore& store, const protocol::Cali
     const double info_now = 1.0 / (q->sigma * q->sigma), info_thr = 1.0 / (q->threshold * q->threshold);
     const double info_0 = std::isfinite(q->prior_sigma) && q->prior_sigma > q->threshold ? 1.0 / (q->prior_sigma * q->prior_sigma) : 0.0;
     info_fraction = std::min(info_fraction, std::clamp((info_now - info_0) / (info_thr - info_0), 0.0, 1.0));
-    const Trend tr = information_trend(store.params[i]);
+    const Trend tr = ratio_trend(store.params[i], q->threshold);
     if (!tr.enough) {
       estimating = true;
       continue;
     }
-    if (!(tr.slope_per_s * tr.span_s > kMinGrowth * info_now)) {
+    const double ratio_now = info_now / info_thr;  // (threshold/sigma)^2, 1 at convergence
+    if (!(tr.slope_per_s * tr.span_s > kMinGrowth * ratio_now)) {
       stalled = true;
       if (stalled_param == 4) stalled_param = i;
       continue;
     }
-    const double left_s = (info_thr - info_now) / tr.slope_per_s;
+    const double left_s = (1.0 - ratio_now) / tr.slope_per_s;
     if (left_s >= longest) {
       longest = left_s;
       e.limiting = i;

@@ -6,7 +6,9 @@
 // the Kalman filter, Bar-Shalom, Li and Kirubarajan, "Estimation with Applications to Tracking
 // and Navigation", 2001), so a
 // straight line fitted to 1/sigma^2 against time over the recent samples, extrapolated to
-// 1/threshold^2, says when sigma gets there. The progress is then the time collected over the
+// 1/threshold^2, says when sigma gets there. navd may tighten a threshold as the calibration
+// goes on (a drift target), so the line is fitted to (threshold/sigma)^2, each sample with the
+// threshold of its time, and extrapolated to 1. The progress is then the time collected over the
 // time collected plus the time still needed: linear in the pilot's clock, unlike navd's
 // information ratio, which reads 78 % after half a minute of a ten-minute calibration. Pure.
 #pragma once

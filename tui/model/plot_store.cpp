@@ -104,7 +104,7 @@ void append(PlotStore& store, const protocol::Status& s) {
   store.last_sample_t_s = s.t_s;
   for (const protocol::CalibrationParameter& p : c.parameters) {
     const auto i = protocol::parameter_index(p.name);
-    if (i) push_bounded(store.params[static_cast<std::size_t>(*i)], ParamPoint{s.t_s, p.estimate, p.sigma});
+    if (i) push_bounded(store.params[static_cast<std::size_t>(*i)], ParamPoint{s.t_s, p.estimate, p.sigma, p.threshold});
   }
   if (store.have_origin && finite(s.position)) {
     const auto ne = local_ne_m(store.origin, s.position);

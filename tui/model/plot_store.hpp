@@ -17,6 +17,9 @@ struct ParamPoint {
   double t_s = 0.0;       ///< monotonic solution time
   double estimate = 0.0;  ///< deg for alpha, beta, gamma; fraction for k
   double sigma = 0.0;
+  /// sigma needed for convergence then (navd may tighten it as the calibration goes on); NaN for
+  /// samples restored from navd's history, which does not carry it
+  double threshold = protocol::kUnknown;
 };
 
 /// One completed loop of the manoeuvre: what it added to the coverage.

@@ -32,7 +32,7 @@
 #include "daemon/core/sensor_channel.hpp"
 #include "daemon/log/log.hpp"
 #include "daemon/notify/notifier.hpp"
-#include "daemon/notify/watchdog_pinger.hpp"
+#include "daemon/notify/nav_watchdog.hpp"
 #include "daemon/output/nmea_output.hpp"
 #include "daemon/record/recorder.hpp"
 #include "protocol/status_json.hpp"
@@ -89,9 +89,9 @@ class Daemon final : public ControlHandler, public NavInputSink {
         fast_timer_(io_),
         telemetry_timer_(io_),
         slow_timer_(io_),
-        watchdog_timer_(io_),
         notify_sd_(io_),
-        pinger_(0),
+        watchdog_(io_, [this] { return nav_.heartbeat(); },
+                  [] { log::error("navigation thread stalled: watchdog pings withheld"); }),
         position_wait_(cfg.start.wait_for_position_s) {}
 
   ~Daemon() override {
@@ -125,7 +125,6 @@ class Daemon final : public ControlHandler, public NavInputSink {
   void on_nav_output();
   void arm_telemetry();
   void arm_slow();
-  void arm_watchdog();
   void check_position_wait();
   void on_reply(const EngineReply& r);
   void persist_accept(const EngineReply& r, nlohmann::json& result);
@@ -149,12 +148,12 @@ class Daemon final : public ControlHandler, public NavInputSink {
   std::vector<LiveSensor> sensors_;
   std::vector<std::unique_ptr<NmeaOutput>> outputs_;  // by DaemonConfig::outputs index; null: not running
   asio::signal_set signals_;
-  asio::steady_timer fast_timer_, telemetry_timer_, slow_timer_, watchdog_timer_;
+  asio::steady_timer fast_timer_, telemetry_timer_, slow_timer_;
   asio::posix::stream_descriptor notify_sd_;  // the nav thread's eventfd (owned by NavThread)
   LatencyStats latency_;
   std::int64_t last_latency_report_ns_ = 0;
   std::uint64_t nmea_overflows_reported_ = 0;
-  notify::WatchdogPinger pinger_;
+  notify::NavWatchdog watchdog_;
   PositionWait position_wait_;
   struct Waiting {
     protocol::Request request;
@@ -564,21 +563,6 @@ void Daemon::check_position_wait() {
   }
 }
 
-void Daemon::arm_watchdog() {
-  const auto period = notify::watchdog_ping_period();
-  if (!period) return;
-  watchdog_timer_.expires_after(*period);
-  watchdog_timer_.async_wait([this](const boost::system::error_code& ec) {
-    if (ec || stopping_) return;
-    // Only while the navigation thread turns: a stuck thread stops the pings and systemd restarts us.
-    if (pinger_.should_ping(nav_.heartbeat()))
-      notify::watchdog();
-    else if (pinger_.stalled_ticks() == 1)
-      log::error("navigation thread stalled: watchdog pings withheld");
-    arm_watchdog();
-  });
-}
-
 void Daemon::shutdown() {
   if (stopping_) return;
   stopping_ = true;
@@ -599,7 +583,7 @@ void Daemon::shutdown() {
   }
   telemetry_timer_.cancel();
   slow_timer_.cancel();
-  watchdog_timer_.cancel();
+  watchdog_.stop();
   signals_.cancel();
   recorder_.close();
   nav_.stop();
@@ -656,7 +640,7 @@ int Daemon::run() {
   arm_fast();
   arm_telemetry();
   arm_slow();
-  arm_watchdog();
+  watchdog_.start();  // only while the navigation thread turns: a stuck one stops the pings
   notify::ready();
   notify::status("started: waiting for sensors");
   log::info("navd {} running: {} sensors, {} outputs, control socket {}", kNavdVersion, cfg_.sensors.size(),

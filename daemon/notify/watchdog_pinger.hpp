@@ -2,8 +2,8 @@
 // The rule for WATCHDOG=1 (docs/protocols.md, "systemd"): ping only if the navigation thread
 // is alive, i.e. its heartbeat advanced since the last ping. A stuck navigation thread stops
 // the pings and systemd restarts navd after WatchdogSec (Restart=on-failure).
-// Pure: the caller samples Heartbeat::value() on a timer (every watchdog_ping_period())
-// and sends notify::watchdog() when should_ping() says so.
+// Pure: NavWatchdog (nav_watchdog.hpp) samples NavThread::heartbeat() on a timer (every
+// watchdog_ping_period()) and sends notify::watchdog() when should_ping() says so.
 #pragma once
 #include <cstdint>
 

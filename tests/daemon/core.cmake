@@ -7,6 +7,11 @@ add_executable(daemon_core_test
 target_link_libraries(daemon_core_test PRIVATE navd_core sim GTest::gtest_main navd_warnings)
 gtest_discover_tests(daemon_core_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS daemon)
 
+# systemd's watchdog on the real navigation thread, stalled and let go (fake NOTIFY_SOCKET).
+add_executable(daemon_nav_watchdog_test "${CMAKE_CURRENT_LIST_DIR}/notify_nav_watchdog_test.cpp")
+target_link_libraries(daemon_nav_watchdog_test PRIVATE navd_core navd_notify GTest::gtest_main navd_warnings)
+gtest_discover_tests(daemon_nav_watchdog_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS daemon)
+
 # [start] wait_for_position_s: the rule and navd saying it cannot align.
 add_executable(daemon_position_wait_test "${CMAKE_CURRENT_LIST_DIR}/core_position_wait_test.cpp")
 target_link_libraries(daemon_position_wait_test PRIVATE navd_core GTest::gtest_main navd_warnings)

@@ -42,8 +42,11 @@ done
 work=$(mktemp -d)
 user_existed=$(getent passwd navd >/dev/null && echo yes || echo no)
 group_existed=$(getent group navd-gpio >/dev/null && echo yes || echo no)
+dirs_existed=$([[ -e /etc/navd || -e /var/lib/navd ]] && echo yes || echo no)
 cleanup() {
   dpkg --purge "${pkgs[@]}" >/dev/null 2>&1 || true
+  # Also when a purge that left them was the failure.
+  [[ "$dirs_existed" == no ]] && rm -rf /etc/navd /var/lib/navd
   [[ "$user_existed" == no ]] && getent passwd navd >/dev/null && userdel navd 2>/dev/null
   [[ "$group_existed" == no ]] && getent group navd-gpio >/dev/null && groupdel navd-gpio 2>/dev/null
   getent group navd >/dev/null && [[ "$user_existed" == no ]] && groupdel navd 2>/dev/null

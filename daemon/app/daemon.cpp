@@ -118,6 +118,7 @@ class Daemon final : public ControlHandler, public NavInputSink {
   void open_pulse_sensor(std::size_t i);
   void on_pps_edge(std::size_t sensor, std::int64_t nav_ns);
   void track_transports();
+  void on_transport_open(std::size_t sensor, std::uint64_t opens);
   void start_outputs();
   void start_recording();
   void arm_fast();
@@ -197,6 +198,7 @@ void Daemon::open_byte_sensor(std::size_t i) {
     sensors_[i].channel->on_chunk(c);
     nav_.wake();
   };
+  hooks.on_open = [this, i](std::uint64_t opens) { on_transport_open(i, opens); };
   // The back-off is configured in the vehicle's seconds; under a simulation time scale the wall-clock
   // timers run that much faster, so a reconnect takes the same simulated time at any speed.
   const drivers::BackoffOptions backoff{time_.wall_ms(s.transport.reconnect_initial_s), time_.wall_ms(s.transport.reconnect_max_s)};
@@ -410,6 +412,19 @@ void Daemon::on_reply(const EngineReply& r) {
   done(protocol::ok_reply(req.id, result));
 }
 
+void Daemon::on_transport_open(std::size_t sensor, std::uint64_t opens) {
+  LiveSensor& ls = sensors_[sensor];
+  if (ls.channel && ls.opens_seen > 0) {
+    // A reopen, told by the transport before the first new byte: the frame cut by the loss is
+    // dropped now, and the break is recorded so that a replay drops it at the same point.
+    ls.channel->add_reopen();
+    ls.channel->on_stream_break();
+    if (recorder_.recording())
+      recorder_.write_marker(static_cast<std::uint16_t>(sensor), time_.now(), record::kStreamBreakMarker);
+  }
+  ls.opens_seen = opens;
+}
+
 void Daemon::track_transports() {
   for (LiveSensor& ls : sensors_) {
     if (!ls.channel) continue;
@@ -417,14 +432,7 @@ void Daemon::track_transports() {
       ls.channel->set_transport_state(ls.pulses ? TransportState::open : TransportState::closed);
       continue;
     }
-    const std::uint64_t opens = ls.transport->stats().opens;
-    if (opens > ls.opens_seen) {
-      if (ls.opens_seen > 0) {  // reopened: a frame cut by the loss is counted, not glued to new bytes
-        ls.channel->add_reopen();
-        ls.channel->on_stream_break();
-      }
-      ls.opens_seen = opens;
-    }
+    const std::uint64_t opens = ls.transport->stats().opens;  // reopens: on_transport_open()
     ls.channel->set_transport_state(ls.is_up() ? TransportState::open
                                                : (opens > 0 ? TransportState::reconnecting : TransportState::closed));
   }

@@ -154,6 +154,10 @@ int run_replay(const ReplayOptions& opt) {
         break;
       case record::RecordType::marker: {
         const std::string_view text(reinterpret_cast<const char*>(r.payload.data()), r.payload.size());
+        if (text == record::kStreamBreakMarker) {  // the live transport was reopened here
+          if (r.source < channels.size() && channels[r.source]) channels[r.source]->on_stream_break();
+          break;
+        }
         if (auto req = parse_command_marker(text))
           if (auto body = engine_command_for(*req)) {
             engine.on_command(EngineCommand{++commands, nav::Time{r.t_mono_ns}, *body});

@@ -57,6 +57,10 @@ inline constexpr std::uint32_t kMaxPayloadBytes = 1u << 20;
 inline constexpr std::size_t kPpsPayloadBytes = 8 + 1 + 8;
 
 enum class RecordType : std::uint8_t { raw_chunk = 1, pps_edge = 2, marker = 3 };
+
+/// The text of a marker record whose source is a sensor: its transport was reopened here (the
+/// stream broke; a frame cut by the loss is dropped, not glued to the bytes after it).
+inline constexpr std::string_view kStreamBreakMarker = "stream_break";
 const char* to_string(RecordType t);
 bool is_known(std::uint8_t type);
 

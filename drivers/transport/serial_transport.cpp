@@ -34,6 +34,7 @@ void SerialTransport::open() {
   if (const auto failure = serial_.open()) return fail(failure->what, failure->ec);
   ++stats_.opens;
   log_(opt_.name + ": opened " + opt_.device);
+  if (hooks_.on_open) hooks_.on_open(stats_.opens);
   read();
 }
 

@@ -73,6 +73,7 @@ void TcpClientTransport::on_connected() {
   error_code ignored;
   socket_.set_option(tcp::no_delay(true), ignored);
   log_(opt_.name + ": connected to " + opt_.host + ":" + opt_.port);
+  if (hooks_.on_open) hooks_.on_open(stats_.opens);
   read();
 }
 

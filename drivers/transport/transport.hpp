@@ -37,6 +37,10 @@ struct TransportHooks {
   LogFn log;                           // may be empty: errors are then dropped
   MonoClockFn clock = mono_now_ns;     // stamp source
   std::chrono::milliseconds log_interval{2000};  // same message at most this often
+  /// After every successful open/connect (the first included), before any byte of it reaches
+  /// `sink`, with its count (TransportStats::opens): a count above 1 is a reopen, where a frame
+  /// cut by the loss must be dropped, not glued to the new bytes. May be empty.
+  std::function<void(std::uint64_t opens)> on_open;
 };
 
 /// Counters, read on the I/O thread.

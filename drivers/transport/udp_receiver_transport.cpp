@@ -52,6 +52,7 @@ void UdpReceiverTransport::open() {
   if (ec) return retry("bind " + opt_.bind_address + ":" + std::to_string(opt_.port), ec);
   ++stats_.opens;
   backoff_.reset();
+  if (hooks_.on_open) hooks_.on_open(stats_.opens);
   receive();
 }
 

@@ -59,8 +59,11 @@ struct Collector {
   Recorder sink;
   std::vector<MonoTimeNs> stamps;
   std::vector<std::string> logs;
+  /// At each on_open: its count and how many samples had arrived before it.
+  std::vector<std::pair<std::uint64_t, std::size_t>> opens;
   TransportHooks hooks() {
     TransportHooks h;
+    h.on_open = [this](std::uint64_t n) { opens.emplace_back(n, sink.samples.size()); };
     h.sink = [this](const RxChunk& c) {
       stamps.push_back(c.t_rx_ns);
       parser.feed(c, sink);
@@ -225,6 +228,10 @@ TEST(SerialTransport, SurvivesFarEndClosingAndReopening) {
   port->stop();
   ASSERT_TRUE(got) << "received " << c.sink.samples.size();
   c.expect_in_order(0);
+  // The reopen is told at once: after the first device's 50 samples, before the second's.
+  ASSERT_GE(c.opens.size(), 2u);
+  EXPECT_EQ(c.opens[0], (std::pair<std::uint64_t, std::size_t>{1, 0}));
+  EXPECT_EQ(c.opens.back().second, 50u);
 }
 
 // Loopback TCP server in its own thread: serves `phases` connections on one
@@ -306,6 +313,11 @@ TEST(TcpClientTransport, ReconnectsWhenServerClosesAndComesBack) {
   EXPECT_EQ(got_cmd, "hello\n");
   EXPECT_GE(tcp->stats().opens, 2u);
   c.expect_in_order(0);
+  // The reopen is told at once, before any byte of the new connection: after the first
+  // connection's 40 samples, before the second's.
+  ASSERT_GE(c.opens.size(), 2u);
+  EXPECT_EQ(c.opens[0], (std::pair<std::uint64_t, std::size_t>{1, 0}));
+  EXPECT_EQ(c.opens[1], (std::pair<std::uint64_t, std::size_t>{2, 40}));
 }
 
 TEST(TcpClientTransport, RefusedConnectIsRetried) {

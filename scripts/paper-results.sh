@@ -13,10 +13,12 @@ runs="${RUNS:-100}"
 threads="${THREADS:-$(nproc)}"
 mkdir -p "$out"
 mc() { local name=$1; shift; echo "== montecarlo $name"; "$navsim" montecarlo --runs "$runs" --threads "$threads" --quiet --out "$out/$name" "$@"; }
-mc set1 --set 1
-mc set2 --set 2
-mc set1-gnss-velocity --set 1 --gnss-velocity on
-mc set2-gnss-velocity --set 2 --gnss-velocity on
+# The paper's conditions (default.toml: its filter knows the simulated lever arm exactly).
+paper=(--scenario "$root/config/sim/default.toml")
+mc set1 --set 1 "${paper[@]}"
+mc set2 --set 2 "${paper[@]}"
+mc set1-gnss-velocity --set 1 --gnss-velocity on "${paper[@]}"
+mc set2-gnss-velocity --set 2 --gnss-velocity on "${paper[@]}"
 mc set1-realistic-gnss --set 1 --scenario "$root/config/sim/realistic-gnss.toml"
 echo "== calibration-effect"; "$navsim" calibration-effect --out "$out/calibration-effect" > "$out/calibration-effect.json"
 echo "== outage"; "$navsim" outage --out "$out/outage" > "$out/outage.json"

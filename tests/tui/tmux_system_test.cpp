@@ -259,6 +259,8 @@ TEST(TuiSystem, PilotCalibratesWithKeysAndTheStoreHoldsWhatWasAccepted) {
   // Step 3: converged; the wizard moved there by itself.
   ASSERT_TRUE(small.wait_for("Calibration 3/4 Convergence")) << small.capture();
   screens.add("Step 3, converged", small.capture());
+  // The large pane was sent to step 2 by hand: it stays there until the state changes again.
+  large.keys("3");
   ASSERT_TRUE(large.wait_for("CONVERGED after")) << large.capture();
   big.add("Step 3, converged", large.capture());
 

@@ -13,7 +13,7 @@ pkgs=(
 if [[ "${1:-}" != --run ]]; then
   pkgs+=(
     clang libspdlog-dev libgtest-dev libgmock-dev libbenchmark-dev
-    socat tmux gpsd gpsd-clients
+    socat tmux gpsd gpsd-clients parallel
     man-db systemd debhelper lintian
   )
 fi

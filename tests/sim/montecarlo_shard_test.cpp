@@ -79,6 +79,31 @@ TEST(MonteCarloShards, MergeOfThreeShardsIsByteIdenticalToOneRun) {
   EXPECT_EQ(shard_lines, 12u + 3u);
 }
 
+TEST(MonteCarloShards, GnuParallelShardsMergeByteIdenticalToOneRun) {
+  // The batch engine docs/results.md names, for real: GNU parallel (Debian's `parallel`,
+  // installed by scripts/setup-deps.sh) runs the shards as separate processes in any order,
+  // two at a time; their merge is the one run, byte for byte.
+  ASSERT_EQ(std::system("command -v parallel >/dev/null 2>&1"), 0)
+      << "GNU parallel is not installed (scripts/setup-deps.sh installs Debian's parallel)";
+  TempDir tmp;
+  ASSERT_FALSE(tmp.path().empty());
+  const std::string d = tmp.path(), log = d + "/stderr.txt";
+  const std::string single = "montecarlo --set 1 --runs 2 --duration-s 20 --threads 1 --quiet --seed 9";
+  ASSERT_EQ(navsim(single + " --out '" + d + "/whole'", log), 0) << read_file(log);
+  const std::string cmd = "parallel --will-cite --halt now,fail=1 -j 2 '" + std::string(NAVSIM_EXE) + " " + single +
+                          " --shard {}/4 --out " + d + "/shard{}' ::: 4 2 3 1 2> '" + log + "'";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << read_file(log);
+  ASSERT_EQ(navsim("montecarlo-merge '" + d + "/shard1' '" + d + "/shard2' '" + d + "/shard3' '" + d + "/shard4' --out '" +
+                       d + "/merged'",
+                   log),
+            0)
+      << read_file(log);
+  const std::set<std::string> whole = file_names(d + "/whole");
+  EXPECT_EQ(file_names(d + "/merged"), whole);
+  for (const std::string& f : whole)
+    EXPECT_TRUE(read_file(d + "/whole/" + f) == read_file(d + "/merged/" + f)) << f << " differs";
+}
+
 TEST(MonteCarloShards, CommandLineRejectsBadShardsAndIncompleteMerges) {
   TempDir tmp;
   ASSERT_FALSE(tmp.path().empty());

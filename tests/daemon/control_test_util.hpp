@@ -50,6 +50,7 @@ inline protocol::Status full_status() {
   c.started_t_s = 1000.0;
   c.progress = 0.375;
   c.convergence_time_s = 812.5;
+  c.predicted_drift_percent_dt = 0.125;
   c.generation = 7;
   c.weakest = "alpha";
   c.instruction = {"port_loop", "Complete a full port loop"};
@@ -90,6 +91,7 @@ inline protocol::Status full_status() {
   s.sensors.push_back({"imu", "imu", "kvh1750", "open", 100.0, 0.01, false, 100000, 3600000, 0, {}, 0});
   s.sensors.push_back({"dvl", "dvl", "wl-dvl", "reconnecting", 4.0, 12.5, true, 900, 90000, 2, {{"checksum", 3}, {"range", 1}}, 5,
                        7.25, true});
+  s.sensors.back().not_used = {{"earth_frame", 2}};
   s.aiding.push_back({"dvl", true, "rejected_gate", 16.0, 3, 11.34, 0.2, true, 12.0, 12.0, 880, 20});
   s.time_sync = {"pps+gnss", 1e-6, 2e-6, 3.5, 3600, 1, 2, 3, 4, 5, 6};
   s.outputs.push_back({"nmea-tcp", "tcp_server", "tcp :10110", 2, 36000, 2500000, 1, 0});

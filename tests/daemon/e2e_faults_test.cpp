@@ -21,7 +21,8 @@ using namespace navd_e2e;
 
 constexpr double kSpeed = 10.0;  // see e2e_alignment_test.cpp
 // Position checks: kSigmaBound sigma plus 2 m, the GNSS noise navd may not have averaged yet
-// and the vehicle's motion within half a truth row (as in e2e_alignment_test.cpp).
+// and the vehicle's motion within half a truth row (as in e2e_alignment_test.cpp); with GNSS in
+// use also the absolute bounds (e2e_system.hpp: position, and a sigma that is not blown up).
 constexpr double kMarginM = 2.0;
 
 std::uint64_t u64(const json& j, const std::string& key) { return j.value(key, std::uint64_t{0}); }
@@ -35,6 +36,7 @@ TEST(E2eFaults, ImuPtyClosedTwoSecondsGapReportedResumesWithinSigma) {
   const auto before = status_at_truth_s(sys, truth_time_s(*nav) + 30.0, kSpeed);
   ASSERT_TRUE(before && before->value("mode", "") == "navigating") << sys.logs();
   EXPECT_EQ(position_outside_sigma(sys, *before, kMarginM), "");
+  EXPECT_EQ(position_outside_absolute(sys, *before), "");
   const json imu_before = entry(*before, "sensors", "name", "imu");
 
   send_fault(sys, "close imu 2");
@@ -134,6 +136,7 @@ TEST(E2eFaults, DvlBottomLockLostAndServerRestartedRecovers) {
   EXPECT_GT(dvl_accepted(*relock), dvl_accepted(*fi1)) << relock->dump();
   EXPECT_EQ(relock->value("mode", ""), "dead_reckoning") << relock->dump();
   EXPECT_EQ(position_outside_sigma(sys, *relock, kMarginM), "");
+  EXPECT_EQ(position_outside_absolute(sys, *relock), "");
 
   // GNSS back: navigating; then the DVL's TCP server is down for 30 s.
   const auto back = status_at_truth_s(sys, kGnssOutStartS + kGnssOutS + 30.0, kSpeed);
@@ -142,6 +145,7 @@ TEST(E2eFaults, DvlBottomLockLostAndServerRestartedRecovers) {
   std::printf("[dvl lock] after GNSS returned: error %.2f m, sigma %.2f m\n", horizontal_error_norm_m(sys, *back),
               horizontal_sigma_m(*back));
   EXPECT_EQ(position_outside_sigma(sys, *back, kMarginM), "");
+  EXPECT_EQ(position_outside_absolute(sys, *back), "");
   const json dvl_before = entry(*back, "sensors", "name", "dvl");
   send_fault(sys, "close dvl 30");
   std::optional<json> down;
@@ -176,6 +180,7 @@ TEST(E2eFaults, DvlBottomLockLostAndServerRestartedRecovers) {
   EXPECT_GT(dvl_accepted(*again), dvl_accepted(*during) + 5) << again->dump();
   EXPECT_EQ(again->value("mode", ""), "navigating") << again->dump();
   EXPECT_EQ(position_outside_sigma(sys, *again, kMarginM), "");
+  EXPECT_EQ(position_outside_absolute(sys, *again), "");
   EXPECT_TRUE(sys.navd().running());
 }
 

@@ -5,13 +5,11 @@
 #include <array>
 #include <cstddef>
 
+#include "nav/angle_units.hpp"
 #include "nav/measurement_kind.hpp"
 #include "nav/rotation.hpp"
 
 namespace nav {
-
-constexpr double kDegToRad = M_PI / 180.0;
-constexpr double kRadToDeg = 180.0 / M_PI;
 
 /// Inertial sensor error spec (one value for all three axes of each triad).
 struct ImuNoise {

@@ -88,5 +88,5 @@ for who in ("navd", "core"):
     for i, n in enumerate(names):
         errs = [r[who]['est'][i] - r['true'][i] for r in ok if r.get(who)]
         if errs:
-            print(f"  {n}: error mean {sum(errs)/len(errs):+.5f} std {math.sqrt(sum(e*e for e in errs)/len(errs)):.5f}")
+            print(f"  {n}: error mean {sum(errs)/len(errs):+.5f} rms {math.sqrt(sum(e*e for e in errs)/len(errs)):.5f}")
 EOF

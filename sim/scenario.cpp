@@ -15,7 +15,7 @@ namespace sim {
 
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = nav::kDegToRad;
 constexpr double kUg = 9.80665e-6;
 
 class Section {

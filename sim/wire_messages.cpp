@@ -13,13 +13,14 @@
 #include "drivers/kvh/kvh_convert.hpp"
 #include "drivers/kvh/kvh_encoder.hpp"
 #include "drivers/nmea/encoder.hpp"
+#include "nav/angle_units.hpp"
 #include "sim/wire_export.hpp"
 
 namespace sim {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
+using nav::kRadToDeg;
 
 std::uint64_t unix_us(std::int64_t unix_ns) { return static_cast<std::uint64_t>(std::max<std::int64_t>(0, unix_ns / 1000)); }
 

@@ -3,11 +3,11 @@
 // radians inside navd, degrees only where a protocol speaks them.
 #pragma once
 
-#include <numbers>
+#include "nav/angle_units.hpp"
 
 namespace drivers {
 
-inline constexpr double kDegToRad = std::numbers::pi / 180.0;
-inline constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+using nav::kDegToRad;
+using nav::kRadToDeg;
 
 }  // namespace drivers

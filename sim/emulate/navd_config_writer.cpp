@@ -7,13 +7,14 @@
 #include <cstdio>
 
 #include "drivers/depth/pressure_depth.hpp"
+#include "nav/angle_units.hpp"
 #include "sim/run.hpp"
 
 namespace sim::emulate {
 
 namespace {
 
-constexpr double kRadToDeg = 180.0 / M_PI;
+using nav::kRadToDeg;
 // navd.toml's IMU spec units (config/navd.toml [imu_spec]).
 constexpr double kSqrtHourPerSqrtSecond = 60.0;
 constexpr double kHourPerSecond = 3600.0;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "sim/emulate/truth_files.hpp"
 
+#include "nav/angle_units.hpp"
+
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -10,7 +12,7 @@
 namespace sim::emulate {
 
 namespace {
-constexpr double kRadToDeg = 180.0 / M_PI;
+using nav::kRadToDeg;
 }
 
 TruthCsvWriter::TruthCsvWriter(const std::string& path) : f_(std::fopen(path.c_str(), "w"), &std::fclose), path_(path) {

@@ -188,6 +188,11 @@ TEST(TuiViewModel, ManoeuvreFollowsTheInstructionAndNeverShowsFullProgressBefore
   s = h.screen();
   EXPECT_TRUE(contains(s.text, " 99 %  sigma at threshold: settling")) << s.text;
   EXPECT_FALSE(contains(s.text, "100 %"));
+  // What navd waits for then, when it says.
+  h.status.calibration.reason = "estimate_not_stable";
+  EXPECT_TRUE(contains(h.screen().text, " 99 %  sigma ok: estimate still moving")) << h.screen().text;
+  h.status.calibration.reason = "stability_window_not_filled";
+  EXPECT_TRUE(contains(h.screen().text, " 99 %  sigma ok: filling stability window")) << h.screen().text;
 }
 
 /// A sigma history that falls as 1/sqrt(1 + t/tau): its information 1/sigma^2 grows linearly,

@@ -50,7 +50,12 @@ Line progress_line(const Ctx& ctx, int width) {
   Style rest_style = Style::normal;
   switch (e.state) {
     case ConvergenceEta::State::converged: rest = "converged"; rest_style = Style::ok; break;
-    case ConvergenceEta::State::at_threshold: rest = sigma_sign(u) + " at threshold: settling"; break;
+    case ConvergenceEta::State::at_threshold:
+      // Every sigma is there: what navd waits for now, in its own words' short form.
+      rest = sigma_sign(u) + (c.reason == "stability_window_not_filled" ? " ok: filling stability window"
+                              : c.reason == "estimate_not_stable"       ? " ok: estimate still moving"
+                                                                         : " at threshold: settling");
+      break;
     case ConvergenceEta::State::converging:
       if (e.remaining_s > kEtaPlannable_s) rest = "over 4 h at this rate" + who;
       else
@@ -67,7 +72,11 @@ Line progress_line(const Ctx& ctx, int width) {
   Line l("Progress ");
   l.add(bar(e.fraction, bar_w, u), e.state == ConvergenceEta::State::converged ? Style::ok : Style::warn);
   l.add(" " + pad_left(pct, 5) + "  ");
-  l.add(truncate(rest, std::max(0, width - 9 - bar_w - 8)), rest_style);
+  // Below 80 columns the words may not fit next to the shortest bar: cut with a mark.
+  const int room = std::max(0, width - 9 - bar_w - 8);
+  const std::string dots = u ? "…" : "...";
+  if (display_width(rest) > room) rest = truncate(rest, std::max(0, room - display_width(dots))) + dots;
+  l.add(rest, rest_style);
   return l;
 }
 

@@ -6,7 +6,9 @@ add_library(navd_record STATIC
   log_reader.cpp
   recorder.cpp
   calibration_toml.cpp
-  calibration_store.cpp)
+  calibration_store.cpp
+  calibration_checkpoint.cpp
+  checkpoint_writer.cpp)
 target_include_directories(navd_record PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(navd_record
   PUBLIC nav Boost::boost

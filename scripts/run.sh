@@ -93,11 +93,11 @@ fi
 echo "aligned; calibration started: drive the figure-eight (the emulator does)"
 
 converged() { status | grep -q '"state":"converged"'; }
-if [[ -t 1 && -z "${NAVD_NO_TUI:-}" && -x "$build/tui/app/navtui" ]]; then
+if [[ -t 1 && -z "${NAVD_NO_TUI:-}" && -x "$build/tui/navtui" ]]; then
   # The pilot's view. A watcher closes it once the calibration has converged (or press q).
   ( until converged; do sleep 2; kill -0 "$navd_pid" 2>/dev/null || exit 0; done; sleep 5
     pkill -TERM -f "navtui --socket $run/navd.sock" ) &
-  "$build/tui/app/navtui" --socket "$run/navd.sock" || true
+  "$build/tui/navtui" --socket "$run/navd.sock" || true
 else
   while ! converged; do
     kill -0 "$emu_pid" 2>/dev/null || break

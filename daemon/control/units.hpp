@@ -3,9 +3,11 @@
 #pragma once
 #include <cmath>
 
+#include "nav/angle_units.hpp"
+
 namespace navd {
 
-inline constexpr double kRadToDeg = 180.0 / M_PI;
+using nav::kRadToDeg;
 
 inline double deg(double rad) { return rad * kRadToDeg; }
 /// An angle in degrees, wrapped to [0, 360).

@@ -10,12 +10,13 @@
 #include "daemon/output/prdid_encoder.hpp"
 #include "daemon/output/reference_point.hpp"
 #include "drivers/nmea/encoder.hpp"
+#include "nav/angle_units.hpp"
 
 namespace navd {
 namespace {
 
 namespace nmea = drivers::nmea;
-constexpr double kRadToDeg = 180.0 / M_PI;
+using nav::kRadToDeg;
 constexpr std::int64_t kDayNs = 86'400'000'000'000LL;
 constexpr std::int64_t kDefaultPeriodNs10Hz = 100'000'000;
 constexpr std::int64_t kDefaultPeriodNs1Hz = 1'000'000'000;

@@ -4,14 +4,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "nav/angle_units.hpp"
 #include "protocol/parameters.hpp"
 
 namespace navd::tui {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
+using nav::kDegToRad;
 // WGS84 (NIMA TR8350.2): semi-major axis and first eccentricity squared.
 constexpr double kWgs84A_m = 6378137.0;
 constexpr double kWgs84E2 = 6.69437999014e-3;

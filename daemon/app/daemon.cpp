@@ -34,7 +34,8 @@
 #include "daemon/notify/notifier.hpp"
 #include "daemon/notify/nav_watchdog.hpp"
 #include "daemon/output/nmea_output.hpp"
-#include "daemon/record/recorder.hpp"
+#include "daemon/record/async_recorder.hpp"
+#include "daemon/record/calibration_saver.hpp"
 #include "protocol/status_json.hpp"
 #include "drivers/pps/gpiod_pulse_source.hpp"
 #include "drivers/pps/kernel_pps_source.hpp"
@@ -130,8 +131,10 @@ class Daemon final : public ControlHandler, public NavInputSink {
   void on_reply(const EngineReply& r);
   void persist_accept(const EngineReply& r, nlohmann::json& result);
   void persist_set(const EngineReply& r, nlohmann::json& result);
-  /// Writes the store; says in `result` and in the store's message whether it was saved.
-  void save_store(const char* what, nlohmann::json& result);
+  /// Saves the store on the saver's thread, then (back on this one) says in `result` and in the
+  /// store's message whether it was saved, and replies.
+  void save_store_and_reply(const char* what, std::int64_t request_id, nlohmann::json result, ReplyCallback done);
+  void on_saved(const char* what, const record::SaveResult& s, nlohmann::json& result);
   DaemonHealth health();
   std::string one_line_status() const;
   void shutdown();
@@ -144,7 +147,8 @@ class Daemon final : public ControlHandler, public NavInputSink {
   StartCalibration start_;
   NavThread nav_;
   ControlServer control_;
-  record::Recorder recorder_;
+  record::AsyncRecorder recorder_;  // its disk I/O on its own thread: this one stamps the bytes
+  record::CalibrationSaver saver_;   // likewise the store's fsyncs; after io_: posts to it
   CalibrationHistory history_;
   std::vector<LiveSensor> sensors_;
   std::vector<std::unique_ptr<NmeaOutput>> outputs_;  // by DaemonConfig::outputs index; null: not running
@@ -360,7 +364,6 @@ void Daemon::persist_accept(const EngineReply& r, nlohmann::json& result) {
   if (const auto u = utc_now_ns()) ctx.utc_minus_monotonic_ns = *u - time_.now();
   ctx.navd_version = kNavdVersion;
   record::push_current(start_.stored, record::entry_from_accept(r.accept, ctx));
-  save_store("accepted", result);
   result["old"] = protocol::to_json(calibration_values(r.accept.old_calibration));
   result["new"] = protocol::to_json(calibration_values(r.accept.new_calibration));
   nlohmann::json taken = nlohmann::json::array();
@@ -377,11 +380,20 @@ void Daemon::persist_set(const EngineReply& r, nlohmann::json& result) {
   e.source = "set";
   e.navd_version = kNavdVersion;
   record::push_current(start_.stored, e);
-  save_store("set", result);
 }
 
-void Daemon::save_store(const char* what, nlohmann::json& result) {
-  const record::SaveResult s = record::CalibrationStore{}.save(start_.path, start_.stored);
+void Daemon::save_store_and_reply(const char* what, std::int64_t request_id, nlohmann::json result,
+                                  ReplyCallback done) {
+  saver_.save(start_.path, start_.stored,
+              [this, what, request_id, result = std::move(result), done = std::move(done)](const record::SaveResult& s) {
+                asio::post(io_, [this, what, request_id, s, result, done]() mutable {
+                  on_saved(what, s, result);
+                  done(protocol::ok_reply(request_id, result));
+                });
+              });
+}
+
+void Daemon::on_saved(const char* what, const record::SaveResult& s, nlohmann::json& result) {
   result["saved"] = s.ok;
   if (!s.ok) {
     result["save_error"] = s.message;
@@ -406,9 +418,20 @@ void Daemon::on_reply(const EngineReply& r) {
     return;
   }
   nlohmann::json result = nlohmann::json::object();
-  if (r.has_accept) persist_accept(r, result);
-  if (req.cmd == protocol::Command::calibration_set_stored) persist_set(r, result);
+  const char* saved_as = nullptr;
+  if (r.has_accept) {
+    persist_accept(r, result);
+    saved_as = "accepted";
+  }
+  if (req.cmd == protocol::Command::calibration_set_stored) {
+    persist_set(r, result);
+    saved_as = "set";
+  }
   result["stored"] = protocol::to_json(calibration_values(r.stored));
+  if (saved_as) {
+    save_store_and_reply(saved_as, req.id, std::move(result), std::move(done));
+    return;
+  }
   done(protocol::ok_reply(req.id, result));
 }
 

@@ -5,11 +5,13 @@ add_library(navd_record STATIC
   log_naming.cpp
   log_reader.cpp
   recorder.cpp
+  async_recorder.cpp
+  calibration_saver.cpp
   calibration_toml.cpp
   calibration_store.cpp
   calibration_checkpoint.cpp
   checkpoint_writer.cpp)
 target_include_directories(navd_record PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(navd_record
-  PUBLIC nav Boost::boost
+  PUBLIC nav Boost::boost Threads::Threads
   PRIVATE tomlplusplus::tomlplusplus navd_warnings)

@@ -25,14 +25,20 @@ std::int64_t monotonic_now_ns() {
 
 }  // namespace
 
-Recorder::Recorder(RecordingOptions options, UtcClock utc_now)
-    : options_(std::move(options)), utc_now_(std::move(utc_now)) {
+Recorder::Recorder(RecordingOptions options, UtcClock utc_now, RecorderFileOps file_ops)
+    : options_(std::move(options)), utc_now_(std::move(utc_now)), file_ops_(std::move(file_ops)) {
   // A file must hold at least its header and a record; the total bound wins over the file size.
   options_.max_file_bytes = std::max<std::uint64_t>(1, std::min(options_.max_file_bytes, options_.max_total_bytes));
   buffer_.reserve(kFlushThresholdBytes + encoded_record_bytes(kMaxPayloadBytes));
 }
 
 Recorder::~Recorder() { close(); }
+
+long Recorder::sys_write(const void* data, std::size_t size) {
+  return file_ops_.write ? file_ops_.write(fd_, data, size) : ::write(fd_, data, size);
+}
+
+int Recorder::sys_fsync() { return file_ops_.fsync ? file_ops_.fsync(fd_) : ::fsync(fd_); }
 
 bool Recorder::open(const std::string& directory, LogHeader header) {
   close();
@@ -92,7 +98,7 @@ void Recorder::close_file(bool sync) {
   if (fd_ < 0) return;
   flush();
   if (fd_ >= 0) {
-    if (sync && ::fsync(fd_) != 0) {
+    if (sync && sys_fsync() != 0) {
       const int err = errno;
       fail("fsync " + stats_.file, err);
     }
@@ -113,7 +119,7 @@ bool Recorder::flush() {
   if (fd_ < 0) return false;
   std::size_t done = 0;
   while (done < buffer_.size()) {
-    const ssize_t n = ::write(fd_, buffer_.data() + done, buffer_.size() - done);
+    const long n = sys_write(buffer_.data() + done, buffer_.size() - done);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
       const int err = n < 0 ? errno : ENOSPC;

@@ -22,6 +22,13 @@
 
 namespace navd::record {
 
+/// The file calls the recorder makes, replaceable so a test can make the disk slow or failing.
+/// Empty members mean the system calls.
+struct RecorderFileOps {
+  std::function<long(int fd, const void* data, std::size_t size)> write;
+  std::function<int(int fd)> fsync;
+};
+
 struct RecorderStats {
   bool active = false;             ///< a recording is open and its file is writable
   std::string directory;
@@ -41,7 +48,7 @@ class Recorder {
   static constexpr std::int64_t kRetryInterval_ns = 5'000'000'000;
   static constexpr std::size_t kFlushThresholdBytes = 64 * 1024;
 
-  explicit Recorder(RecordingOptions options, UtcClock utc_now = {});
+  explicit Recorder(RecordingOptions options, UtcClock utc_now = {}, RecorderFileOps file_ops = {});
   ~Recorder();
   Recorder(const Recorder&) = delete;
   Recorder& operator=(const Recorder&) = delete;
@@ -52,6 +59,11 @@ class Recorder {
   void write_chunk(std::uint16_t source, std::int64_t t_mono_ns, std::span<const std::uint8_t> bytes);
   void write_pps(std::uint16_t source, std::int64_t t_mono_ns, const PpsPayload& edge);
   void write_marker(std::uint16_t source, std::int64_t t_mono_ns, std::string_view text);
+  /// One record whose payload is already encoded (at most kMaxPayloadBytes).
+  void write_record(RecordType type, std::uint16_t source, std::int64_t t_mono_ns,
+                    std::span<const std::uint8_t> payload) {
+    append(type, source, t_mono_ns, payload);
+  }
   /// Hands buffered records to the kernel. False when that failed (see stats()).
   bool flush();
   /// Flushes, fsyncs and closes the current file; ends the recording.
@@ -66,9 +78,12 @@ class Recorder {
   void close_file(bool sync);
   void fail(const std::string& what, int err);
   void enforce_total_bound();
+  long sys_write(const void* data, std::size_t size);
+  int sys_fsync();
 
   RecordingOptions options_;
   UtcClock utc_now_;
+  RecorderFileOps file_ops_;
   LogHeader header_;
   bool session_ = false;
   int fd_ = -1;

@@ -21,6 +21,14 @@ target_compile_definitions(daemon_store_kill_test PRIVATE NAVD_STORE_WRITER="$<T
 add_dependencies(daemon_store_kill_test daemon_store_writer)
 gtest_discover_tests(daemon_store_kill_test PROPERTIES LABELS daemon)
 
+add_executable(daemon_record_async_test ${CMAKE_CURRENT_LIST_DIR}/record_async_test.cpp)
+target_link_libraries(daemon_record_async_test PRIVATE navd_record GTest::gtest_main navd_warnings)
+gtest_discover_tests(daemon_record_async_test PROPERTIES LABELS daemon)
+
 add_executable(daemon_record_checkpoint_test ${CMAKE_CURRENT_LIST_DIR}/record_checkpoint_test.cpp)
 target_link_libraries(daemon_record_checkpoint_test PRIVATE navd_record GTest::gtest_main navd_warnings)
 gtest_discover_tests(daemon_record_checkpoint_test PROPERTIES LABELS daemon)
+
+add_executable(daemon_store_saver_test ${CMAKE_CURRENT_LIST_DIR}/store_saver_test.cpp)
+target_link_libraries(daemon_store_saver_test PRIVATE navd_record GTest::gtest_main navd_warnings)
+gtest_discover_tests(daemon_store_saver_test PROPERTIES LABELS daemon)

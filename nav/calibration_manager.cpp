@@ -185,6 +185,7 @@ void CalibrationManager::start_calibration(Time t) {
   window_head_ = window_size_ = 0;
   last_eval_ = t;
   have_last_step_ = false;
+  rebase_start_ = false;
   straight_s_ = 0.0;
   in_straight_ = false;
   verdict_.fill(ParameterVerdict::Poor);
@@ -194,6 +195,37 @@ void CalibrationManager::start_calibration(Time t) {
     status_.params[i].sigma = prior[i];
   }
   set_instruction();
+}
+
+bool CalibrationManager::resume_calibration(Time t, const CalibrationResume& r) {
+  const auto v = values(r.estimate), s = sigmas(r.estimate);
+  const auto cfg_prior = sigmas(DvlCalibration{{}, 0.0, cfg_.prior_sigma_misalignment_rad, cfg_.prior_sigma_scale_factor});
+  for (int i = 0; i < 4; ++i) {
+    // A sigma above the configured prior would be less than a fresh start knows.
+    if (!within_bounds(i, v[i]) || !std::isfinite(s[i]) || !(s[i] > 0.0) || s[i] > cfg_prior[i] * (1.0 + 1e-9)) return false;
+  }
+  const ManoeuvreProgress& m = r.manoeuvre;
+  if (!std::isfinite(m.elapsed_s) || m.elapsed_s < 0.0 || !std::isfinite(m.collecting_s) || m.collecting_s < 0.0 ||
+      !std::isfinite(m.distance_m) || m.distance_m < 0.0)
+    return false;
+  start_calibration(t);
+  apply_to_filter(r.estimate, false);  // estimation resumes once the preconditions hold again
+  status_.estimate = r.estimate;
+  status_.manoeuvre = m;
+  status_.manoeuvre.speed_mps = 0.0;
+  status_.convergence_time_s = r.convergence_time_s;
+  status_.resumed = true;
+  rebase_start_ = true;
+  floor_prior_sigma_ = s[kScale];
+  floor_collecting_offset_s_ = m.collecting_s;
+  for (int i = 0; i < 4; ++i) {
+    status_.params[i].estimate = v[i];
+    status_.params[i].sigma = s[i];
+    // prior_sigma stays the configured one (set by start_calibration): information and
+    // excitation are measured from where the session began, not from the restart.
+  }
+  set_instruction();
+  return true;
 }
 
 AcceptResult CalibrationManager::accept(std::array<bool, 4> which, bool force, bool include_unexcited) {
@@ -332,6 +364,12 @@ void CalibrationManager::on_step(const Solution& sol) {
     }
     return;
   }
+  if (rebase_start_) {
+    // The session's elapsed time came back with the checkpoint: count from its real start.
+    status_.started = Time{sol.t.ns - static_cast<std::int64_t>(status_.manoeuvre.elapsed_s * 1e9)};
+    last_eval_ = sol.t;
+    rebase_start_ = false;
+  }
   const double dt = have_last_step_ ? seconds_between(last_step_, sol.t) : 0.0;
   if (have_last_step_ && dt > 0) track_manoeuvre(sol, dt);
   last_step_ = sol.t;
@@ -362,6 +400,9 @@ double CalibrationManager::window_spread(int i) const {
 
 double CalibrationManager::scale_factor_floor() const {
   const DvlSpec& dvl = eskf_.config().dvl;
+  if (status_.resumed)
+    return scale_factor_sigma_floor(floor_prior_sigma_, dvl.scale_drift_sigma, dvl.scale_drift_tau_s,
+                                    status_.manoeuvre.collecting_s - floor_collecting_offset_s_);
   return scale_factor_sigma_floor(status_.params[kScale].prior_sigma, dvl.scale_drift_sigma, dvl.scale_drift_tau_s,
                                   status_.manoeuvre.collecting_s);
 }

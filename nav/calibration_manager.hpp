@@ -118,6 +118,16 @@ struct CalibrationStatus {
   DvlCalibration stored;
   DvlCalibration estimate;
   std::uint32_t generation = 0;      ///< bumps on every accept/reject/start (for persistence)
+  /// Continued from a checkpoint after a navd restart (resume_calibration): the estimates and
+  /// sigma came back as the prior, their cross-covariances with the rest of the state did not.
+  bool resumed = false;
+};
+
+/// What a calibration in progress needs to continue after a restart (a checkpoint's content).
+struct CalibrationResume {
+  DvlCalibration estimate;       ///< values and sigma when checkpointed
+  ManoeuvreProgress manoeuvre;   ///< what had been driven so far
+  double convergence_time_s = -1.0;
 };
 
 struct AcceptResult {
@@ -144,6 +154,11 @@ class CalibrationManager {
 
   /// Restart the DVL states from the stored values with the prior uncertainty; estimate online.
   void start_calibration(Time t);
+  /// Continue a calibration that a restart interrupted: calibrate mode with `r.estimate` (values
+  /// and sigma) as the prior instead of the configured one, the manoeuvre counters restored.
+  /// Progress and verdicts still measure against the configured prior, so the pilot's bar does
+  /// not fall back to zero. Refused (false) for non-finite or out-of-bounds values or sigma.
+  bool resume_calibration(Time t, const CalibrationResume& r);
   /// Fold the estimates selected by `which` (alpha, beta, gamma, k) into the stored calibration
   /// and return to navigate mode. Refused (with reason) unless every selected parameter is
   /// converged and inside the sanity bounds, or `force` is set. A selected parameter the
@@ -201,6 +216,11 @@ class CalibrationManager {
   Time last_eval_;
   Time last_step_;
   bool have_last_step_ = false;
+  bool rebase_start_ = false;  ///< resumed: date the start back by the restored elapsed time
+  /// Resumed: the scale factor's floor starts from the restored sigma and counts only the data
+  /// since the resume (the sound-speed correlation before it is lost with the cross-covariances).
+  double floor_prior_sigma_ = 0.0;
+  double floor_collecting_offset_s_ = 0.0;
   double last_yaw_rad_ = 0.0;
   double straight_s_ = 0.0;
   bool in_straight_ = false;

@@ -65,6 +65,9 @@ class JsonWrite {
   void operator()(const char* k, const std::optional<std::string>& v) { out[k] = v ? nlohmann::json(*v) : nlohmann::json(); }
   void operator()(const char* k, const std::array<double, 3>& v) { out[k] = vec3_json(v); }
   void operator()(const char* k, AbsentOk<const double> v) { out[k] = number_or_null(v.ref); }
+  void operator()(const char* k, AbsentOk<const std::optional<std::string>> v) {
+    out[k] = v.ref ? nlohmann::json(*v.ref) : nlohmann::json();
+  }
   template <class T>
   void operator()(const char* k, const std::vector<T>& v) {
     nlohmann::json a = nlohmann::json::array();
@@ -108,6 +111,10 @@ class JsonRead {
   void operator()(const char* k, AbsentOk<double> v) {
     if (r_.has(k)) r_.number(k, v.ref);
     else v.ref = std::numeric_limits<double>::quiet_NaN();
+  }
+  void operator()(const char* k, AbsentOk<std::optional<std::string>> v) {
+    if (r_.has(k)) r_.optional_string(k, v.ref);
+    else v.ref.reset();
   }
   void operator()(const char* k, std::vector<std::string>& v) {
     v.clear();

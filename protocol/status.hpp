@@ -118,6 +118,9 @@ struct CalibrationInfo {
   /// navd (absent: read as unknown).
   double predicted_drift_percent_dt = kUnknown;
   std::uint64_t generation = 0;       ///< bumps on every start/accept/reject
+  /// Set when this calibration was continued from a checkpoint after a navd restart (the text
+  /// for the pilot); null otherwise, and absent from older navd (read as null).
+  std::optional<std::string> resumed;
   std::string weakest;                ///< the parameter with the least information gained
   Instruction instruction;
   Manoeuvre manoeuvre;

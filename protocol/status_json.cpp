@@ -85,6 +85,7 @@ void fields(V& v, P& c) {
   v("convergence_time_s", c.convergence_time_s);
   v("predicted_drift_percent_dt", absent_ok(c.predicted_drift_percent_dt));  // absent from older navd
   v("generation", c.generation);
+  v("resumed", absent_ok(c.resumed));  // absent from older navd
   v("weakest", c.weakest);
   v("instruction", c.instruction);
   v("manoeuvre", c.manoeuvre);

@@ -15,6 +15,7 @@
 #include <memory>
 #include <vector>
 
+#include "daemon/app/calibration_resume.hpp"
 #include "daemon/app/command_mapping.hpp"
 #include "daemon/app/start_marker.hpp"
 #include "daemon/app/stored_calibration.hpp"
@@ -93,7 +94,8 @@ class Daemon final : public ControlHandler, public NavInputSink {
         notify_sd_(io_),
         watchdog_(io_, [this] { return nav_.heartbeat(); },
                   [] { log::error("navigation thread stalled: watchdog pings withheld"); }),
-        position_wait_(cfg.start.wait_for_position_s) {}
+        position_wait_(cfg.start.wait_for_position_s),
+        resumer_(cfg) {}
 
   ~Daemon() override {
     if (notify_sd_.is_open()) static_cast<void>(notify_sd_.release());  // NavThread owns the eventfd
@@ -160,6 +162,7 @@ class Daemon final : public ControlHandler, public NavInputSink {
   std::uint64_t nmea_overflows_reported_ = 0;
   notify::NavWatchdog watchdog_;
   PositionWait position_wait_;
+  CalibrationResumer resumer_;
   struct Waiting {
     protocol::Request request;
     ReplyCallback done;
@@ -407,6 +410,7 @@ void Daemon::on_saved(const char* what, const record::SaveResult& s, nlohmann::j
 }
 
 void Daemon::on_reply(const EngineReply& r) {
+  if (resumer_.on_reply(r)) return;
   auto it = waiting_.find(r.id);
   if (it == waiting_.end()) return;
   ReplyCallback done = std::move(it->second.done);
@@ -569,6 +573,7 @@ void Daemon::arm_slow() {
     if (recorder_.recording()) recorder_.flush();
     track_transports();
     check_position_wait();
+    resumer_.tick(nav_.snapshot(), static_cast<double>(time_.now()) * 1e-9);
     if (const std::uint64_t lost = nav_.nmea_overflows(); lost > nmea_overflows_reported_) {
       log::warn("NMEA output: {} steps' sentences lost (I/O thread too slow to take them)", lost - nmea_overflows_reported_);
       nmea_overflows_reported_ = lost;
@@ -652,6 +657,11 @@ int Daemon::run() {
     log::info("stored DVL calibration: {}", start_.message);
 
   nav_.start();
+  if (std::optional<EngineCommand> resume = resumer_.startup_command(next_command_id_++, nav::Time{time_.now()})) {
+    if (nav_.push_command(*resume).result != NavThread::CommandPush::queued)
+      log::warn("calibration checkpoint not resumed: navigation thread busy at start");
+    nav_.wake();
+  }
   open_sensors();
   start_outputs();
   const ControlStartResult cs = control_.start();

@@ -46,7 +46,7 @@ void read_document(const toml::table& root, DaemonConfig& c, ErrorList& errors) 
   top.integer("aiding_queue_capacity", c.aiding_queue_capacity, 16, 1 << 20);
 
   read_imu_spec(top.table("imu_spec"), c.nav.imu);
-  read_calibration(top.table("calibration"), c.nav);
+  read_calibration(top.table("calibration"), c.nav, c.calibration_resume_within_s);
   read_alignment(top.table("alignment"), c.nav.alignment);
   read_filter(top.table("filter"), c.nav);
   read_uncalibrated_prior(top.table("uncalibrated_prior"), c.uncalibrated_prior);

@@ -182,6 +182,9 @@ struct DaemonConfig {
   RealtimeOptions realtime;
   StartOptions start;
   std::string state_directory = "/var/lib/navd";
+  /// A calibration checkpointed at most this long before navd starts is continued ([calibration]
+  /// resume_within_s); 0: never resume.
+  double calibration_resume_within_s = 1800.0;
   std::size_t imu_queue_capacity = 4096;     ///< samples (>= 4 s at 1000 Hz)
   std::size_t aiding_queue_capacity = 1024;
   double time_scale = 1.0;          ///< simulation only: emulator time runs this many times faster

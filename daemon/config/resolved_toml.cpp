@@ -41,7 +41,7 @@ void write_imu_spec(TomlWriter& w, const nav::ImuNoise& n) {
   w.key("accel_bias_initial_sigma_ug", in_file_units(n.accel_bias_initial_sigma_mps2, kUgToMps2));
 }
 
-void write_calibration(TomlWriter& w, const nav::NavigatorConfig& nav) {
+void write_calibration(TomlWriter& w, const nav::NavigatorConfig& nav, double resume_within_s) {
   const nav::CalibrationConfig& c = nav.calibration;
   w.table("calibration");
   w.key("prior_sigma_misalignment_deg", in_file_units(c.prior_sigma_misalignment_rad, kDeg));
@@ -62,6 +62,7 @@ void write_calibration(TomlWriter& w, const nav::NavigatorConfig& nav) {
   w.key("misalignment_random_walk_deg_per_sqrt_h",
         in_file_units(nav.dvl_misalignment_process_radps, kDeg * kPerSqrtHourToPerSqrtSecond));
   w.key("scale_factor_random_walk_per_sqrt_h", in_file_units(nav.dvl_scale_process_per_s, kPerSqrtHourToPerSqrtSecond));
+  w.key("resume_within_s", resume_within_s);
 }
 
 void write_alignment(TomlWriter& w, const nav::AlignmentConfig& a) {
@@ -286,7 +287,7 @@ std::string resolved_toml(const DaemonConfig& c) {
   w.key("imu_queue_capacity", as_int(c.imu_queue_capacity));
   w.key("aiding_queue_capacity", as_int(c.aiding_queue_capacity));
   write_imu_spec(w, c.nav.imu);
-  write_calibration(w, c.nav);
+  write_calibration(w, c.nav, c.calibration_resume_within_s);
   write_alignment(w, c.nav.alignment);
   write_filter(w, c.nav);
   write_prior(w, c.uncalibrated_prior);

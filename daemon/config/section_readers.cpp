@@ -55,7 +55,7 @@ void read_imu_spec(TableReader t, nav::ImuNoise& n) {
   t.finish();
 }
 
-void read_calibration(TableReader t, nav::NavigatorConfig& nav) {
+void read_calibration(TableReader t, nav::NavigatorConfig& nav, double& resume_within_s) {
   nav::CalibrationConfig& c = nav.calibration;
   const Range angle = Range::above(0.0, 45.0);
   vec3(t, "prior_sigma_misalignment_deg", c.prior_sigma_misalignment_rad, angle, kDeg);
@@ -78,6 +78,7 @@ void read_calibration(TableReader t, nav::NavigatorConfig& nav) {
          kDeg * kPerSqrtHourToPerSqrtSecond);
   t.real("scale_factor_random_walk_per_sqrt_h", nav.dvl_scale_process_per_s, Range::non_negative(),
          kPerSqrtHourToPerSqrtSecond);
+  t.real("resume_within_s", resume_within_s, Range::non_negative());
   t.finish();
 }
 

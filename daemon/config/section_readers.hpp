@@ -20,7 +20,7 @@ inline constexpr std::array<const char*, nav::kMeasurementKinds> kGateKindNames{
     "gnss_position", "gnss_velocity", "gnss_heading", "dvl", "depth", "zero_velocity"};
 
 void read_imu_spec(TableReader t, nav::ImuNoise& imu);
-void read_calibration(TableReader t, nav::NavigatorConfig& nav);
+void read_calibration(TableReader t, nav::NavigatorConfig& nav, double& resume_within_s);
 void read_alignment(TableReader t, nav::AlignmentConfig& a);
 void read_filter(TableReader t, nav::NavigatorConfig& nav);
 void read_uncalibrated_prior(TableReader t, nav::DvlCalibration& prior);

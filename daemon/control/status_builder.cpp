@@ -188,6 +188,9 @@ protocol::CalibrationInfo build_calibration(const nav::CalibrationStatus& cal, c
   c.convergence_time_s = cal.convergence_time_s;
   if (cal.predicted_drift_percent_dt >= 0.0) c.predicted_drift_percent_dt = cal.predicted_drift_percent_dt;
   c.generation = cal.generation;
+  if (cal.resumed)
+    c.resumed = "resumed after a navd restart: estimates and sigma restored as the prior, their "
+                "cross-covariances with the rest of the state lost";
   c.weakest = protocol::kParameterNames[static_cast<std::size_t>(std::clamp(cal.weakest, 0, 3))];
   c.instruction = {nav::code_name(cal.instruction_code), nav::to_string(cal.instruction_code)};
   c.manoeuvre = manoeuvre(cal.manoeuvre);

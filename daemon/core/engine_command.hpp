@@ -23,9 +23,13 @@ struct CmdSetStored {
   nav::DvlCalibration calibration;
 };
 struct CmdRestartAlignment {};
+/// Continue a calibration from a checkpoint written before a restart.
+struct CmdCalibrationResume {
+  nav::CalibrationResume resume;
+};
 
 using EngineCommandBody = std::variant<CmdCalibrationStart, CmdCalibrationAbort, CmdCalibrationReject,
-                                       CmdCalibrationAccept, CmdSetStored, CmdRestartAlignment>;
+                                       CmdCalibrationAccept, CmdSetStored, CmdRestartAlignment, CmdCalibrationResume>;
 
 struct EngineCommand {
   std::uint64_t id = 0;   ///< echoed in the reply

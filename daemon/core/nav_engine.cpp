@@ -34,6 +34,7 @@ const char* command_name(const EngineCommandBody& b) {
     const char* operator()(const CmdCalibrationAccept&) const { return "calibration.accept"; }
     const char* operator()(const CmdSetStored&) const { return "calibration.set_stored"; }
     const char* operator()(const CmdRestartAlignment&) const { return "alignment.restart"; }
+    const char* operator()(const CmdCalibrationResume&) const { return "calibration.resume"; }
   };
   return std::visit(V{}, b);
 }
@@ -223,6 +224,14 @@ void NavEngine::apply(const EngineCommand& cmd) {
           } else {
             cal.set_stored(s);
             stored_ = s;
+          }
+        } else if constexpr (std::is_same_v<C, CmdCalibrationResume>) {
+          if (cal.mode() == nav::CalibrationMode::Calibrate) {
+            rep.ok = false;
+            rep.set_reason("a calibration is running: accept, reject or abort it first");
+          } else if (!cal.resume_calibration(last_imu_t_, c.resume)) {
+            rep.ok = false;
+            rep.set_reason("checkpoint out of bounds (angles, scale factor, sigma or manoeuvre)");
           }
         } else if constexpr (std::is_same_v<C, CmdRestartAlignment>) {
           restart_navigator();

@@ -760,5 +760,15 @@ TEST(ConfigNames, EveryEnumNameParsesBack) {
   EXPECT_FALSE(parse_sensor_kind("").has_value());
 }
 
+TEST(ConfigCalibration, ResumeWithinIsReadRangeCheckedAndResolved) {
+  EXPECT_EQ(load_ok(kImu).calibration_resume_within_s, 1800.0);
+  const DaemonConfig c = load_ok("[calibration]\nresume_within_s = 90.5\n" + kImu);
+  EXPECT_EQ(c.calibration_resume_within_s, 90.5);
+  EXPECT_NE(resolved_toml(c).find("resume_within_s = 90.5"), std::string::npos) << resolved_toml(c);
+  expect_round_trip(c);
+  EXPECT_EQ(load_ok("[calibration]\nresume_within_s = 0.0\n" + kImu).calibration_resume_within_s, 0.0);
+  expect_error("[calibration]\nresume_within_s = -1.0\n" + kImu, "calibration.resume_within_s", 2, "out of range");
+}
+
 }  // namespace
 }  // namespace navd

@@ -92,7 +92,7 @@ class E2eCrash : public ::testing::Test {
         << to_string(cal_values(expected.current.calibration));
     EXPECT_TRUE(cal["store"].value("loaded", false)) << cal.dump();
     EXPECT_EQ(cal["store"].value("history", -1), static_cast<int>(expected.history.size())) << cal.dump();
-    EXPECT_EQ(cal.value("mode", ""), "navigate") << "a calibration is not resumed after a restart";
+    EXPECT_EQ(cal.value("mode", ""), "navigate") << "resume_within_s = 0: an interrupted calibration is not resumed";
     const auto t0 = std::chrono::steady_clock::now();
     wait_navigating();
     std::cout << "re-aligned after the restart in "
@@ -111,7 +111,11 @@ record::StoredCalibration load_intact(const std::string& path) {
 }
 
 TEST_F(E2eCrash, KillNineWhileCalibratingAndWhileAcceptingKeepsTheOldOrTheNewCalibration) {
-  ASSERT_TRUE(sys_.start()) << sys_.logs();
+  // What is checked here is the stored file; continuing the interrupted calibration after a
+  // restart is e2e_resume_test.cpp's, so it is off: every restart comes up in navigate mode.
+  ASSERT_TRUE(sys_.start_emulator()) << sys_.logs();
+  sys_.append_to_config("[calibration]\nresume_within_s = 0.0\n");
+  ASSERT_TRUE(sys_.start_navd()) << sys_.logs();
   wait_navigating();
   ASSERT_FALSE(HasFatalFailure());
 

@@ -171,3 +171,79 @@ TEST(CalibrationManager, ScaleFactorFloorFollowsTheSoundSpeedDrift) {
   // Garbage (negative time) is treated as no data yet, never as more information.
   EXPECT_EQ(scale_factor_sigma_floor(0.1, 0.002, 600.0, -5.0), scale_factor_sigma_floor(0.1, 0.002, 600.0, 0.0));
 }
+
+// A restart: the second navigator continues from what the first had learnt (values and sigma,
+// manoeuvre counters), not from the configured prior, and still converges and accepts.
+TEST(CalibrationManager, ResumeContinuesFromTheCheckpointedEstimates) {
+  Rig first(stored_cal());
+  first.nav.calibration().start_calibration(first.nav.solution().t);
+  first.run(400.0);
+  const CalibrationStatus& before = first.nav.calibration().status();
+  ASSERT_EQ(before.state, CalibrationState::Collecting);
+  CalibrationResume saved;
+  saved.estimate = first.nav.filter().calibration();
+  saved.manoeuvre = before.manoeuvre;
+  saved.convergence_time_s = before.convergence_time_s;
+  const double prior_gamma = first.cfg.calibration.prior_sigma_misalignment_rad.z();
+  ASSERT_LT(saved.estimate.sigma_misalignment_rad.z(), 0.2 * prior_gamma);  // something was learnt
+
+  Rig second(stored_cal(), 12);
+  CalibrationManager& cm = second.nav.calibration();
+  ASSERT_TRUE(cm.resume_calibration(second.nav.solution().t, saved));
+  const CalibrationStatus& st = cm.status();
+  EXPECT_EQ(st.mode, CalibrationMode::Calibrate);
+  EXPECT_TRUE(st.resumed);
+  EXPECT_EQ(second.nav.filter().calibration().misalignment_rad, saved.estimate.misalignment_rad);
+  EXPECT_NEAR(second.nav.filter().calibration().sigma_misalignment_rad.z(), saved.estimate.sigma_misalignment_rad.z(),
+              1e-15);
+  EXPECT_EQ(st.params[kGamma].sigma, saved.estimate.sigma_misalignment_rad.z());
+  EXPECT_EQ(st.params[kGamma].prior_sigma, prior_gamma);  // progress measured from the session's start
+  EXPECT_EQ(st.manoeuvre.distance_m, saved.manoeuvre.distance_m);
+  EXPECT_EQ(st.manoeuvre.straight_legs, saved.manoeuvre.straight_legs);
+  EXPECT_EQ(st.manoeuvre.port_turned_rad, saved.manoeuvre.port_turned_rad);
+  // Its information is kept from the first second of collecting: well above a fresh start's.
+  second.run(5.0);
+  EXPECT_GT(cm.status().params[kGamma].information_ratio, 5.0);
+  EXPECT_GT(cm.status().manoeuvre.elapsed_s, saved.manoeuvre.elapsed_s);
+  // Roll (alpha) is the weakly observable one on this circle: excited here by the two sessions'
+  // information but far from its threshold, so pitch, heading and scale are taken (as in
+  // AcceptFoldsEstimateRejectRestores), each converged by its own verdict.
+  second.run(560.0);
+  std::string sigmas;
+  for (const ParameterStatus& p : cm.status().params)
+    sigmas += " " + std::to_string(p.sigma) + "/" + std::to_string(p.threshold) + " " + to_string(p.verdict);
+  for (int i : {kBeta, kGamma, kScale})
+    EXPECT_EQ(cm.status().params[i].verdict, ParameterVerdict::Good) << cal_param_name(i) << sigmas;
+  const AcceptResult r = cm.accept({false, true, true, true});
+  ASSERT_TRUE(r.ok) << r.reason << sigmas;
+  EXPECT_GT(r.manoeuvre.distance_m, saved.manoeuvre.distance_m + 700.0);
+  EXPECT_LT(std::fabs(cm.stored().misalignment_rad.z() - second.sc.dvl_misalignment_rad.z()),
+            3.0 * cm.stored().sigma_misalignment_rad.z());
+  EXPECT_FALSE(cm.status().resumed);  // back in navigate mode
+}
+
+TEST(CalibrationManager, ResumeRefusesImplausibleCheckpoints) {
+  Rig rig(stored_cal());
+  CalibrationManager& cm = rig.nav.calibration();
+  CalibrationResume good;
+  good.estimate = stored_cal();
+  good.manoeuvre.elapsed_s = 100.0;
+  auto refused = [&](CalibrationResume r) {
+    const bool ok = cm.resume_calibration(rig.nav.solution().t, r);
+    return !ok && cm.mode() == CalibrationMode::Navigate && !cm.status().resumed;
+  };
+  CalibrationResume r = good;
+  r.estimate.misalignment_rad.z() = 1.0;  // beyond max_misalignment
+  EXPECT_TRUE(refused(r));
+  r = good;
+  r.estimate.sigma_scale_factor = 0.0;
+  EXPECT_TRUE(refused(r));
+  r = good;
+  r.estimate.sigma_misalignment_rad.x() = 2.0 * rig.cfg.calibration.prior_sigma_misalignment_rad.x();
+  EXPECT_TRUE(refused(r));
+  r = good;
+  r.manoeuvre.elapsed_s = std::nan("");
+  EXPECT_TRUE(refused(r));
+  EXPECT_TRUE(cm.resume_calibration(rig.nav.solution().t, good));
+  EXPECT_EQ(cm.mode(), CalibrationMode::Calibrate);
+}

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: Apache-2.0
+#include "daemon/app/calibration_resume.hpp"
+
+#include "daemon/log/log.hpp"
+
+namespace navd {
+
+CalibrationResumer::CalibrationResumer(const DaemonConfig& cfg)
+    : within_s_(cfg.calibration_resume_within_s),
+      writer_(record::checkpoint_path(cfg.state_directory),
+              [](const std::string& e) { log::warn("calibration checkpoint: {}", e); }) {}
+
+std::optional<EngineCommand> CalibrationResumer::startup_command(std::uint64_t id, nav::Time t_rx) {
+  if (!(within_s_ > 0.0)) return std::nullopt;
+  const record::CheckpointLoadResult r =
+      record::load_checkpoint(writer_.path(), record::unix_now_ns(), within_s_);
+  switch (r.status) {
+    case record::CheckpointLoad::none: return std::nullopt;
+    case record::CheckpointLoad::stale:
+    case record::CheckpointLoad::corrupt: log::warn("{}", r.message); return std::nullopt;
+    case record::CheckpointLoad::loaded: break;
+  }
+  log::warn("resuming the DVL calibration interrupted by a navd restart: {}", r.message);
+  EngineCommand cmd;
+  cmd.id = id;
+  cmd.t_rx = t_rx;
+  cmd.body = CmdCalibrationResume{r.checkpoint->resume};
+  pending_id_ = id;
+  return cmd;
+}
+
+bool CalibrationResumer::on_reply(const EngineReply& r) {
+  if (!pending_id_ || r.id != *pending_id_) return false;
+  pending_id_.reset();
+  if (r.ok)
+    log::info("DVL calibration resumed after a navd restart (cross-covariances with the rest of the state lost)");
+  else
+    log::warn("DVL calibration checkpoint not resumed: {}", r.reason.data());
+  return true;
+}
+
+void CalibrationResumer::tick(const NavSnapshot& s, double now_s) {
+  if (!(within_s_ > 0.0) || pending_id_) return;  // off, or the resume not applied yet
+  if (s.calibration.mode == nav::CalibrationMode::Calibrate) {
+    if (now_s - last_write_s_ < kPeriod_s) return;
+    last_write_s_ = now_s;
+    record::CalibrationCheckpoint c;
+    c.written_unix_ns = record::unix_now_ns();
+    c.resume.estimate = s.calibration.estimate;
+    c.resume.manoeuvre = s.calibration.manoeuvre;
+    c.resume.convergence_time_s = s.calibration.convergence_time_s;
+    writer_.offer(c);
+    file_may_exist_ = true;
+  } else if (file_may_exist_) {
+    writer_.discard();  // accepted, rejected or aborted: nothing to continue
+    file_may_exist_ = false;
+    last_write_s_ = -1e300;
+  }
+}
+
+}  // namespace navd

@@ -1,0 +1,40 @@
+// SPDX-License-Identifier: Apache-2.0
+// Keeps the calibration in progress across a navd restart: every few seconds of calibrate mode
+// the I/O thread hands the snapshot's estimates, sigma and manoeuvre to a checkpoint writer
+// thread (no disk I/O on the I/O thread); when the calibration ends the checkpoint is removed.
+// At start, a checkpoint written within [calibration] resume_within_s becomes a resume command
+// for the engine (daemon/record/calibration_checkpoint.hpp has the file).
+#pragma once
+#include <cstdint>
+#include <optional>
+#include <string>
+
+#include "daemon/config/options.hpp"
+#include "daemon/core/engine_command.hpp"
+#include "daemon/core/snapshot.hpp"
+#include "daemon/record/checkpoint_writer.hpp"
+
+namespace navd {
+
+class CalibrationResumer {
+ public:
+  static constexpr double kPeriod_s = 2.0;
+
+  explicit CalibrationResumer(const DaemonConfig& cfg);
+
+  /// The resume command for the engine when a usable checkpoint is on disk (logs what it found).
+  std::optional<EngineCommand> startup_command(std::uint64_t id, nav::Time t_rx);
+  /// The engine's reply to the resume command: true if `r` was it (logged here).
+  bool on_reply(const EngineReply& r);
+  /// Once a second from the I/O thread: checkpoint (every kPeriod_s) or remove.
+  void tick(const NavSnapshot& s, double now_s);
+
+ private:
+  double within_s_;
+  record::CheckpointWriter writer_;
+  std::optional<std::uint64_t> pending_id_;  ///< resume command not answered yet
+  bool file_may_exist_ = true;               ///< a leftover (stale, corrupt) is removed too
+  double last_write_s_ = -1e300;
+};
+
+}  // namespace navd

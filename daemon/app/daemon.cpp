@@ -28,6 +28,7 @@
 #include "daemon/control/status_builder.hpp"
 #include "daemon/control/store_entries.hpp"
 #include "daemon/core/latency_stats.hpp"
+#include "daemon/core/memory_lock.hpp"
 #include "daemon/core/nav_thread.hpp"
 #include "daemon/core/position_wait.hpp"
 #include "daemon/core/sensor_channel.hpp"
@@ -693,8 +694,8 @@ int Daemon::run() {
 }  // namespace
 
 int run_daemon(const DaemonConfig& cfg) {
-  if (cfg.realtime.lock_memory && mlockall(MCL_CURRENT | MCL_FUTURE) != 0)
-    log::warn("mlockall not permitted ({}): memory may be paged out under pressure", std::strerror(errno));
+  if (cfg.realtime.lock_memory)
+    if (const std::string w = lock_memory(); !w.empty()) log::warn("{}", w);
   std::error_code ec;
   std::filesystem::create_directories(cfg.state_directory, ec);
   if (ec) log::error("state directory {}: {}", cfg.state_directory, ec.message());

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: Apache-2.0
 # The navigation engine and thread, the queues between the threads, the sensor channels.
 add_library(navd_core STATIC
+  memory_lock.cpp
   names.cpp
   nav_engine.cpp
   nav_thread.cpp

@@ -72,6 +72,8 @@ class NavThread {
 
   /// Bumped by every loop turn of the navigation thread (watchdog: alive while it advances).
   std::uint64_t heartbeat() const { return heartbeat_.load(std::memory_order_relaxed); }
+  /// The thread itself (its scheduling can be read back with pthread_getschedparam).
+  std::thread::native_handle_type native_handle() { return thread_.native_handle(); }
   std::uint64_t imu_overflows() const { return imu_overflows_.load(std::memory_order_relaxed); }
   std::uint64_t aiding_overflows() const { return aiding_overflows_.load(std::memory_order_relaxed); }
 

@@ -23,3 +23,9 @@ gtest_discover_tests(daemon_position_wait_test DISCOVERY_TIMEOUT 60 PROPERTIES L
 add_executable(daemon_time_base_test "${CMAKE_CURRENT_LIST_DIR}/time_base_test.cpp")
 target_link_libraries(daemon_time_base_test PRIVATE navd_app GTest::gtest_main navd_warnings)
 gtest_discover_tests(daemon_time_base_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS daemon)
+
+# [realtime]: SCHED_FIFO read back from the real NavThread, mlockall's VmLck, and the fallback
+# without privilege (root in CI: nothing skips there).
+add_executable(daemon_realtime_test "${CMAKE_CURRENT_LIST_DIR}/core_realtime_test.cpp")
+target_link_libraries(daemon_realtime_test PRIVATE navd_core GTest::gtest_main navd_warnings)
+gtest_discover_tests(daemon_realtime_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS daemon)

@@ -645,6 +645,24 @@ TEST(TuiViewModel, LargeTerminalsShowMoreAndPanelsDropByPriority) {
   EXPECT_GT(h.screen(160, 48).frame.panel("track")->plots[0].height, h.screen(80, 24).frame.panel("track")->plots[0].height);
 }
 
+TEST(TuiViewModel, TheInstructionSaysWhenTheCalibrationWasResumedAfterARestart) {
+  Harness h;
+  h.play(h.run.first_port_loop + 10);
+  h.ui.step = Step::manoeuvre;
+  EXPECT_FALSE(contains(h.screen(160, 48).frame.panel("now")->title, "resumed"));
+  h.status.calibration.resumed = "resumed after a navd restart: estimates and sigma restored as the prior";
+  // Through the wire, as navtui reads navd's status line.
+  const auto back = protocol::parse_status(protocol::to_json(h.status));
+  ASSERT_TRUE(back.ok()) << back.error();
+  h.status = back.value();
+  for (auto [w, hh] : {std::pair{80, 24}, std::pair{160, 48}}) {
+    const Shot s = h.screen(w, hh, true);
+    const Panel* now = s.frame.panel("now");
+    ASSERT_NE(now, nullptr);
+    EXPECT_TRUE(contains(now->title, "resumed after a navd restart")) << now->title;
+  }
+}
+
 TEST(TuiViewModel, TooSmallTerminalSaysWhatItNeeds) {
   Harness h;
   h.play(3);

@@ -188,6 +188,7 @@ PanelSpec instruction_panel(bool with_coverage) {
             const protocol::CalibrationInfo& c = ctx.s->calibration;
             // The code goes in the title, so navd's longest instruction keeps its line at 80
             // columns (tests/tui/layout_test.cpp renders every one).
+            if (c.resumed) p.title += ", resumed after a navd restart";  // calibration.resumed
             p.title += " [" + (c.instruction.code.empty() ? std::string("none") : c.instruction.code) + "]";
             p.lines.push_back(Line("> ", Style::title).add(instruction_text(c.instruction.code, c.instruction.text), Style::title));
             if (!with_coverage) return p;

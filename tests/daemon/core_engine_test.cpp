@@ -9,6 +9,7 @@
 
 #include "daemon/core/nav_engine.hpp"
 #include "nav/earth.hpp"
+#include "nav/eskf.hpp"
 #include "sim/scenario.hpp"
 #include "sim/sensor_streams.hpp"
 
@@ -170,6 +171,47 @@ TEST(NavEngine, CommandsAreAnswered) {
   e.on_command(c);
   ASSERT_EQ(e.replies().size(), 1u);
   EXPECT_FALSE(e.replies()[0].ok);
+}
+
+TEST(NavEngine, ResumeCommandContinuesTheCheckpointedCalibrationOnce) {
+  navd::DaemonConfig cfg;
+  navd::NavEngine e(cfg, nav::DvlCalibration{});
+  nav::CalibrationResume r;
+  r.estimate.misalignment_rad = nav::Vec3(0.001, -0.002, 0.003);
+  r.estimate.scale_factor = 0.02;
+  r.estimate.sigma_misalignment_rad = nav::Vec3::Constant(0.004);
+  r.estimate.sigma_scale_factor = 0.002;
+  r.manoeuvre.elapsed_s = 600.0;
+  r.manoeuvre.distance_m = 900.0;
+  navd::EngineCommand c;
+  c.id = 3;
+  c.body = navd::CmdCalibrationResume{r};
+  e.on_command(c);
+  ASSERT_EQ(e.replies().size(), 1u);
+  EXPECT_TRUE(e.replies()[0].ok) << e.replies()[0].reason.data();
+  navd::NavSnapshot s;
+  e.fill(s);
+  EXPECT_EQ(s.calibration.mode, nav::CalibrationMode::Calibrate);
+  EXPECT_TRUE(s.calibration.resumed);
+  EXPECT_EQ(s.calibration.estimate.misalignment_rad, r.estimate.misalignment_rad);
+  EXPECT_EQ(s.calibration.estimate.sigma_scale_factor, r.estimate.sigma_scale_factor);
+  EXPECT_EQ(s.calibration.manoeuvre.distance_m, 900.0);
+  EXPECT_EQ(e.navigator().filter().calibration().misalignment_rad, r.estimate.misalignment_rad);
+  // Never over a calibration already running, and never an implausible checkpoint.
+  e.replies().clear();
+  c.id = 4;
+  e.on_command(c);
+  ASSERT_EQ(e.replies().size(), 1u);
+  EXPECT_FALSE(e.replies()[0].ok);
+  navd::NavEngine fresh(cfg, nav::DvlCalibration{});
+  r.estimate.sigma_scale_factor = -1.0;
+  c.body = navd::CmdCalibrationResume{r};
+  fresh.on_command(c);
+  ASSERT_EQ(fresh.replies().size(), 1u);
+  EXPECT_FALSE(fresh.replies()[0].ok);
+  navd::NavSnapshot f;
+  fresh.fill(f);
+  EXPECT_EQ(f.calibration.mode, nav::CalibrationMode::Navigate);
 }
 
 }  // namespace

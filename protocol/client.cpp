@@ -11,6 +11,8 @@
 #include <cstring>
 #include <thread>
 
+#include "drivers/common/errno_text.hpp"
+
 namespace navd::protocol {
 
 namespace {
@@ -21,7 +23,6 @@ int remaining_ms(Clock::time_point deadline) {
   return left < 0 ? 0 : static_cast<int>(left);
 }
 
-std::string errno_text(const char* what) { return std::string(what) + ": " + std::strerror(errno); }
 }  // namespace
 
 Result<Client> Client::connect(const std::string& socket_path, std::chrono::milliseconds timeout) {
@@ -32,7 +33,7 @@ Result<Client> Client::connect(const std::string& socket_path, std::chrono::mill
                                    std::to_string(sizeof(addr.sun_path) - 1) + " bytes");
   std::memcpy(addr.sun_path, socket_path.c_str(), socket_path.size() + 1);
   const int fd = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
-  if (fd < 0) return Result<Client>::failure(errno_text("socket"));
+  if (fd < 0) return Result<Client>::failure(drivers::errno_text("socket", errno));
   Client client(fd);
   const auto deadline = Clock::now() + timeout;
   // A Unix stream connect either completes at once or fails with EAGAIN while the listen
@@ -43,7 +44,7 @@ Result<Client> Client::connect(const std::string& socket_path, std::chrono::mill
       std::this_thread::sleep_for(std::chrono::milliseconds(5));
       continue;
     }
-    return Result<Client>::failure("cannot connect to " + socket_path + ": " + std::strerror(errno));
+    return Result<Client>::failure("cannot connect to " + socket_path + ": " + drivers::errno_text(errno));
   }
   return Result<Client>::success(std::move(client));
 }
@@ -87,7 +88,7 @@ Result<bool> Client::send_line(const std::string& line, std::chrono::millisecond
       if (left == 0 || ::poll(&p, 1, left) == 0) return Result<bool>::failure("timed out sending to navd");
       continue;
     }
-    return Result<bool>::failure(errno_text("send to navd"));
+    return Result<bool>::failure(drivers::errno_text("send to navd", errno));
   }
   return Result<bool>::success(true);
 }
@@ -119,7 +120,7 @@ Result<std::string> Client::read_line(std::chrono::milliseconds timeout) {
       if (left == 0 || ::poll(&p, 1, left) == 0) return Result<std::string>::failure("timed out waiting for navd");
       continue;
     }
-    return Result<std::string>::failure(errno_text("read from navd"));
+    return Result<std::string>::failure(drivers::errno_text("read from navd", errno));
   }
 }
 

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <exception>
 
+#include "drivers/common/errno_text.hpp"
 #include "protocol/history.hpp"
 #include "protocol/reply.hpp"
 #include "protocol/status_json.hpp"
@@ -20,8 +21,6 @@ namespace asio = boost::asio;
 using Local = asio::local::stream_protocol;
 
 namespace {
-std::string errno_text() { return std::strerror(errno); }
-
 std::string octal(unsigned mode) {
   char buf[16];
   std::snprintf(buf, sizeof(buf), "%04o", mode);
@@ -64,7 +63,7 @@ ControlStartResult ControlServer::prepare_path() {
       return r;
     }
     if (::unlink(path.c_str()) != 0) {
-      r.error = "cannot remove the stale socket " + path + ": " + errno_text();
+      r.error = "cannot remove the stale socket " + path + ": " + drivers::errno_text(errno);
       return r;
     }
   }
@@ -88,10 +87,10 @@ ControlStartResult ControlServer::start() {
     return r;
   }
   if (::chmod(path.c_str(), static_cast<mode_t>(options_.socket_mode)) != 0)
-    r.warnings.push_back("cannot set mode " + octal(options_.socket_mode) + " on " + path + ": " + errno_text());
+    r.warnings.push_back("cannot set mode " + octal(options_.socket_mode) + " on " + path + ": " + drivers::errno_text(errno));
   if (const std::optional<gid_t> gid = permission_.group_gid()) {
     if (::chown(path.c_str(), static_cast<uid_t>(-1), *gid) != 0)
-      r.warnings.push_back("cannot give " + path + " to group " + options_.group + ": " + errno_text() +
+      r.warnings.push_back("cannot give " + path + " to group " + options_.group + ": " + drivers::errno_text(errno) +
                            " (members of the group may not be able to connect)");
   } else {
     r.warnings.push_back("group \"" + options_.group + "\" does not exist: commands are accepted only from root and navd's own user");

@@ -10,10 +10,10 @@
 #include <cerrno>
 #include <cstring>
 
+#include "drivers/common/errno_text.hpp"
+
 namespace drivers {
 namespace {
-
-std::string errno_text(int e) { return std::strerror(e); }
 
 class KernelPpsSource final : public PulseSource {
  public:

@@ -11,7 +11,7 @@
 
 #include "daemon/config/options.hpp"
 #include "daemon/core/engine_command.hpp"
-#include "daemon/core/snapshot.hpp"
+#include "daemon/state/snapshot.hpp"
 #include "daemon/record/checkpoint_writer.hpp"
 
 namespace navd {

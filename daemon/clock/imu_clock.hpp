@@ -45,7 +45,7 @@
 #include <cstdint>
 
 #include "daemon/config/options.hpp"
-#include "daemon/core/health.hpp"
+#include "daemon/state/health.hpp"
 #include "nav/time.hpp"
 
 namespace navd {

@@ -35,7 +35,7 @@
 #include "daemon/clock/offset_fit.hpp"
 #include "daemon/clock/pps_labeler.hpp"
 #include "daemon/config/options.hpp"
-#include "daemon/core/health.hpp"
+#include "daemon/state/health.hpp"
 
 namespace navd {
 

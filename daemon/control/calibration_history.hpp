@@ -8,7 +8,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "daemon/core/snapshot.hpp"
+#include "daemon/state/snapshot.hpp"
 #include "protocol/history.hpp"
 
 namespace navd {

@@ -3,8 +3,8 @@
 // the core's state names, warnings in plain words. Pure: called on the I/O thread at the
 // telemetry rate and for "status" requests.
 #pragma once
-#include "daemon/core/health.hpp"
-#include "daemon/core/snapshot.hpp"
+#include "daemon/state/health.hpp"
+#include "daemon/state/snapshot.hpp"
 #include "protocol/status.hpp"
 
 namespace navd {

@@ -6,7 +6,7 @@
 #include <cstddef>
 #include <vector>
 
-#include "daemon/core/health.hpp"
+#include "daemon/state/health.hpp"
 #include "daemon/record/calibration_store.hpp"
 
 namespace navd {

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "daemon/core/health.hpp"
-#include "daemon/core/snapshot.hpp"
+#include "daemon/state/health.hpp"
+#include "daemon/state/snapshot.hpp"
 
 namespace navd {
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: Apache-2.0
 // Names of the daemon's state enums, as they appear in telemetry and logs.
-#include "daemon/core/health.hpp"
-#include "daemon/core/snapshot.hpp"
+#include "daemon/state/health.hpp"
+#include "daemon/state/snapshot.hpp"
 
 namespace navd {
 

@@ -24,7 +24,7 @@
 #include "daemon/config/options.hpp"
 #include "daemon/core/engine_command.hpp"
 #include "daemon/core/nav_input.hpp"
-#include "daemon/core/snapshot.hpp"
+#include "daemon/state/snapshot.hpp"
 #include "nav/navigator.hpp"
 
 namespace navd {

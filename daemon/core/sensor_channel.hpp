@@ -11,7 +11,7 @@
 #include "daemon/bridge/bridge_reject.hpp"
 #include "daemon/clock/utc_clock.hpp"
 #include "daemon/config/options.hpp"
-#include "daemon/core/health.hpp"
+#include "daemon/state/health.hpp"
 #include "daemon/core/nav_input_sink.hpp"
 #include "drivers/common/rx_chunk.hpp"
 

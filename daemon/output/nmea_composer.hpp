@@ -49,7 +49,7 @@
 #include <vector>
 
 #include "daemon/config/options.hpp"
-#include "daemon/core/snapshot.hpp"
+#include "daemon/state/snapshot.hpp"
 #include "drivers/nmea/messages.hpp"
 
 namespace navd {

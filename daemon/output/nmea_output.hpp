@@ -11,7 +11,7 @@
 #include <boost/asio/io_context.hpp>
 
 #include "daemon/config/options.hpp"
-#include "daemon/core/health.hpp"
+#include "daemon/state/health.hpp"
 #include <string_view>
 
 #include "daemon/output/nmea_composer.hpp"

@@ -7,7 +7,7 @@
 
 #include <string_view>
 
-#include "daemon/core/health.hpp"
+#include "daemon/state/health.hpp"
 
 namespace navd {
 

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "daemon/config/options.hpp"
-#include "daemon/core/snapshot.hpp"
+#include "daemon/state/snapshot.hpp"
 #include "daemon/output/nmea_composer.hpp"
 
 namespace navd {

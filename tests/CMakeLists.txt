@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: Apache-2.0
 # Tests mirror the tree: one folder per room, each listed.
+add_subdirectory(common)
 add_subdirectory(nav)
 add_subdirectory(drivers)
 add_subdirectory(sim)

@@ -3,6 +3,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "drivers/dvl/wl_json_collector.hpp"
+#include "drivers/dvl/wl_json_scan.hpp"
+
 #include <cmath>
 #include <cstring>
 
@@ -10,182 +13,32 @@ namespace drivers::dvl {
 namespace {
 
 using json = nlohmann::json;
+using detail::Scan;
+using detail::WlCollector;
 
-enum class Key : std::uint8_t {
-  other, type, time, vx, vy, vz, fom, altitude, covariance, transducers, velocity_valid, status,
-  time_of_validity, time_of_transmission, tracking_mode, response_to, success, error_message,
-};
-
-Key key_of(std::string_view k) noexcept {
-  static constexpr std::pair<std::string_view, Key> kKeys[] = {
-      {"type", Key::type}, {"time", Key::time}, {"vx", Key::vx}, {"vy", Key::vy}, {"vz", Key::vz},
-      {"fom", Key::fom}, {"altitude", Key::altitude}, {"covariance", Key::covariance},
-      {"transducers", Key::transducers}, {"velocity_valid", Key::velocity_valid},
-      {"status", Key::status}, {"time_of_validity", Key::time_of_validity},
-      {"time_of_transmission", Key::time_of_transmission}, {"tracking_mode", Key::tracking_mode},
-      {"response_to", Key::response_to}, {"success", Key::success},
-      {"error_message", Key::error_message}};
-  for (const auto& [name, key] : kKeys)
-    if (name == k) return key;
-  return Key::other;
-}
-
-enum class TKey : std::uint8_t { other, id, velocity, distance, rssi, nsd, beam_valid };
-
-TKey tkey_of(std::string_view k) noexcept {
-  if (k == "id") return TKey::id;
-  if (k == "velocity") return TKey::velocity;
-  if (k == "distance") return TKey::distance;
-  if (k == "rssi") return TKey::rssi;
-  if (k == "nsd") return TKey::nsd;
-  if (k == "beam_valid") return TKey::beam_valid;
-  return TKey::other;
-}
-
-template <std::size_t N>
-void copy_str(std::array<char, N>& dst, std::string_view s) noexcept {
-  const std::size_t n = std::min(s.size(), N - 1);
-  std::memcpy(dst.data(), s.data(), n);
-  dst[n] = '\0';
-}
-
-/// SAX handler collecting the fields of one report; no DOM.
-class Collector final : public nlohmann::json_sax<json> {
+/// nlohmann's SAX interface forwarding to the collector.
+class NlohmannSax final : public nlohmann::json_sax<json> {
  public:
-  enum : std::uint32_t {
-    kVx = 1u << 0, kVy = 1u << 1, kVz = 1u << 2, kFom = 1u << 3, kValid = 1u << 4, kCov = 1u << 5,
-  };
-  WlVelocity v;
-  std::array<char, 24> type{};
-  std::array<char, 32> response_to{};
-  std::array<char, 128> error_message{};
-  bool success = false;
-  std::uint32_t seen = 0;
-  bool bad = false;  ///< a field of the wrong JSON type or out of shape
-
-  bool null() override { return scalar(std::nullopt); }
-  bool boolean(bool b) override {
-    if (depth_ == 1 && key_ == Key::velocity_valid) { v.velocity_valid = b; seen |= kValid; return true; }
-    if (depth_ == 1 && key_ == Key::success) { success = b; return true; }
-    if (in_transducer() && tkey_ == TKey::beam_valid) { cur_t().beam_valid = b; return true; }
-    if (depth_ == 1 && key_ != Key::other) bad = true;
+  explicit NlohmannSax(WlCollector& c) : c_(c) {}
+  bool null() override { return c_.null(); }
+  bool boolean(bool b) override { return c_.boolean(b); }
+  bool number_integer(json::number_integer_t x) override { return c_.number_integer(x); }
+  bool number_unsigned(json::number_unsigned_t x) override { return c_.number_unsigned(x); }
+  bool number_float(json::number_float_t x, const json::string_t&) override { return c_.number_float(x); }
+  bool string(json::string_t& s) override { return c_.string(s); }
+  bool binary(json::binary_t&) override {
+    c_.bad = true;
     return true;
   }
-  bool number_integer(json::number_integer_t x) override { return number(static_cast<double>(x), x >= 0 ? static_cast<std::uint64_t>(x) : 0); }
-  bool number_unsigned(json::number_unsigned_t x) override { return number(static_cast<double>(x), x); }
-  bool number_float(json::number_float_t x, const json::string_t&) override { return number(x, 0); }
-  bool string(json::string_t& s) override {
-    if (depth_ != 1) return true;
-    switch (key_) {
-      case Key::type: copy_str(type, s); break;
-      case Key::tracking_mode:
-        v.tracking_mode = s == "bottom" ? TrackingMode::bottom : s == "water" ? TrackingMode::water : TrackingMode::unknown;
-        break;
-      case Key::response_to: copy_str(response_to, s); break;
-      case Key::error_message: copy_str(error_message, s); break;
-      case Key::other: break;
-      default: bad = true; break;
-    }
-    return true;
-  }
-  bool binary(json::binary_t&) override { bad = true; return true; }
-  bool start_object(std::size_t) override {
-    ++depth_;
-    if (depth_ == 3 && key_ == Key::transducers && arr_depth_ == 1) {
-      if (v.transducer_count < v.transducers.size()) ++v.transducer_count;
-      else bad = true;
-    }
-    return depth_ < 16;
-  }
-  bool key(json::string_t& k) override {
-    if (depth_ == 1) { key_ = key_of(k); arr_depth_ = 0; cov_row_ = cov_col_ = 0; }
-    else if (in_transducer_object()) tkey_ = tkey_of(k);
-    return true;
-  }
-  bool end_object() override { --depth_; return true; }
-  bool start_array(std::size_t) override {
-    ++depth_;
-    if (key_ == Key::covariance || key_ == Key::transducers) {
-      ++arr_depth_;
-      if (key_ == Key::covariance && arr_depth_ == 2) cov_col_ = 0;
-    }
-    return depth_ < 16;
-  }
-  bool end_array() override {
-    --depth_;
-    if (key_ == Key::covariance || key_ == Key::transducers) {
-      if (key_ == Key::covariance && arr_depth_ == 2) {
-        if (cov_col_ != 3) bad = true;
-        ++cov_row_;
-      }
-      if (key_ == Key::covariance && arr_depth_ == 1) {
-        if (cov_row_ != 3) bad = true;
-        else { v.has_covariance = true; seen |= kCov; }
-      }
-      --arr_depth_;
-    }
-    return true;
-  }
-  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
-    return false;
-  }
+  bool start_object(std::size_t) override { return c_.start_object(); }
+  bool key(json::string_t& k) override { return c_.key(k); }
+  bool end_object() override { return c_.end_object(); }
+  bool start_array(std::size_t) override { return c_.start_array(); }
+  bool end_array() override { return c_.end_array(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override { return false; }
 
  private:
-  bool in_transducer_object() const { return key_ == Key::transducers && depth_ == 3 && arr_depth_ == 1; }
-  bool in_transducer() const { return in_transducer_object() && v.transducer_count > 0; }
-  WlTransducer& cur_t() { return v.transducers[v.transducer_count - 1]; }
-
-  bool scalar(std::optional<double>) {
-    if (depth_ == 1 && key_ != Key::other && key_ != Key::altitude) bad = true;
-    return true;
-  }
-
-  bool number(double x, std::uint64_t u) {
-    if (depth_ == 1) {
-      switch (key_) {
-        case Key::time: v.time_since_last_ms = x; break;
-        case Key::vx: v.velocity_mps[0] = x; seen |= kVx; break;
-        case Key::vy: v.velocity_mps[1] = x; seen |= kVy; break;
-        case Key::vz: v.velocity_mps[2] = x; seen |= kVz; break;
-        case Key::fom: v.fom_mps = x; seen |= kFom; break;
-        case Key::altitude: if (x >= 0) v.altitude_m = x; break;
-        case Key::status:
-          if (x < 0 || x > 255) bad = true; else v.status = static_cast<std::uint8_t>(x);
-          break;
-        case Key::time_of_validity: v.time_of_validity_us = u; break;
-        case Key::time_of_transmission: v.time_of_transmission_us = u; break;
-        case Key::other: break;
-        default: bad = true; break;
-      }
-      return true;
-    }
-    if (key_ == Key::covariance && arr_depth_ == 2 && depth_ == 3) {
-      if (cov_row_ < 3 && cov_col_ < 3) v.covariance_m2ps2[cov_row_ * 3 + cov_col_] = x;
-      ++cov_col_;
-      return true;
-    }
-    if (in_transducer()) {
-      WlTransducer& t = cur_t();
-      switch (tkey_) {
-        case TKey::id:  // zero-based 0..3; anything else (or a fraction) is corrupt
-          if (!(x >= 0 && x <= 255) || x != std::floor(x)) bad = true;
-          else t.id = static_cast<std::int32_t>(x);
-          break;
-        case TKey::velocity: t.velocity_mps = x; break;
-        case TKey::distance: t.distance_m = x; break;
-        case TKey::rssi: t.rssi_dbm = x; break;
-        case TKey::nsd: t.nsd_dbm = x; break;
-        default: break;
-      }
-    }
-    return true;
-  }
-
-  int depth_ = 0;
-  int arr_depth_ = 0;
-  Key key_ = Key::other;
-  TKey tkey_ = TKey::other;
-  int cov_row_ = 0, cov_col_ = 0;
+  WlCollector& c_;
 };
 
 bool finite_all(const WlVelocity& v) {
@@ -209,19 +62,17 @@ RejectReason check_wl_velocity(const WlVelocity& v) noexcept {
   return RejectReason::none;
 }
 
-RejectReason decode_wl_json(std::string_view line, MonoTimeNs t_rx_ns, WlMessage& out) noexcept {
-  Collector c;
-  bool ok = false;
-  try {
-    ok = json::sax_parse(line.data(), line.data() + line.size(), &c, nlohmann::detail::input_format_t::json, true);
-  } catch (...) {  // allocation failure or a library exception: never crosses the loop
-    ok = false;
-  }
-  if (!ok || c.bad) return RejectReason::malformed;
+namespace {
+
+bool is_velocity_type(std::string_view type) { return type == "velocity" || type == "velocity_water"; }
+
+/// The message from the collected fields of a well-formed line.
+RejectReason decide(WlCollector& c, MonoTimeNs t_rx_ns, WlMessage& out) noexcept {
+  if (c.bad) return RejectReason::malformed;
   const std::string_view type = c.type.data();
-  if (type == "velocity" || type == "velocity_water") {
-    constexpr std::uint32_t kNeed = Collector::kVx | Collector::kVy | Collector::kVz |
-                                    Collector::kFom | Collector::kValid;
+  if (is_velocity_type(type)) {
+    constexpr std::uint32_t kNeed = WlCollector::kVx | WlCollector::kVy | WlCollector::kVz |
+                                    WlCollector::kFom | WlCollector::kValid;
     if ((c.seen & kNeed) != kNeed) return RejectReason::malformed;
     if (type == "velocity_water" && c.v.tracking_mode == TrackingMode::unknown)
       c.v.tracking_mode = TrackingMode::water;
@@ -245,6 +96,29 @@ RejectReason decode_wl_json(std::string_view line, MonoTimeNs t_rx_ns, WlMessage
     return RejectReason::none;
   }
   return RejectReason::unknown_sentence;
+}
+
+}  // namespace
+
+RejectReason decode_wl_json_general(std::string_view line, MonoTimeNs t_rx_ns, WlMessage& out) noexcept {
+  WlCollector c;
+  NlohmannSax sax(c);
+  bool ok = false;
+  try {
+    ok = json::sax_parse(line.data(), line.data() + line.size(), &sax, nlohmann::detail::input_format_t::json, true);
+  } catch (...) {  // allocation failure or a library exception: never crosses the loop
+    ok = false;
+  }
+  if (!ok) return RejectReason::malformed;
+  return decide(c, t_rx_ns, out);
+}
+
+RejectReason decode_wl_json(std::string_view line, MonoTimeNs t_rx_ns, WlMessage& out) noexcept {
+  // The velocity reports (the stream's bulk) through the fixed-key scanner, which does not
+  // allocate; every other line, and any the scanner leaves undecided, through nlohmann.
+  WlCollector c;
+  if (scan_wl_json(line, c) == Scan::decided && is_velocity_type(c.type.data())) return decide(c, t_rx_ns, out);
+  return decode_wl_json_general(line, t_rx_ns, out);
 }
 
 // ---- encoders -------------------------------------------------------------

@@ -10,11 +10,10 @@
 //     they are passed on with valid=false; altitude < 0 becomes "absent";
 //   - implausible values (|v| > kMaxDvlSpeedMps on a valid report, negative
 //     covariance diagonal, fom < 0) are rejected with implausible_value.
-// Parsing uses nlohmann-json's SAX interface (no DOM is built). Deviation
-// from "never allocates per message": nlohmann's lexer keeps a std::string
-// token buffer per parse call, which allocates for strings/keys longer than
-// the small-string buffer (e.g. "time_of_validity"). The line buffer and
-// the message itself are fixed-size.
+// Velocity reports are decoded by a fixed-key scanner over the bytes (wl_json_scan.hpp) that
+// does not allocate; other reports, and any line the scanner does not take (escapes, non-ASCII,
+// numbers out of 64-bit range, malformed), go through nlohmann-json's SAX interface (no DOM),
+// whose lexer may allocate its token buffer. Both feed the same collector.
 #pragma once
 
 #include <span>
@@ -31,6 +30,8 @@ inline constexpr std::size_t kWlMaxLine = 4096;
 /// Decodes one JSON line. Returns none, malformed, implausible_value or
 /// unknown_sentence (a well-formed object of another "type").
 RejectReason decode_wl_json(std::string_view line, MonoTimeNs t_rx_ns, WlMessage& out) noexcept;
+/// The same with nlohmann-json alone: the reference the scanner's answers are tested against.
+RejectReason decode_wl_json_general(std::string_view line, MonoTimeNs t_rx_ns, WlMessage& out) noexcept;
 
 /// One JSON object per line, starting with '{'. step() / feed(chunk,
 /// on_message(const WlMessage&, line)) / finish() / message() / counters():

@@ -11,6 +11,7 @@
 #include "drivers/dvl/pd6.hpp"
 #include "drivers/dvl/wl_json.hpp"
 #include "drivers/dvl/wl_serial.hpp"
+#include "wl_json_same.hpp"
 
 using namespace drivers;
 using namespace drivers::dvl;
@@ -462,4 +463,37 @@ TEST(WlSerialOlderFirmware, EncoderRoundTrip) {
   EXPECT_EQ(d.velocity_mps, v.velocity_mps);  // exact in 3 decimals
   EXPECT_DOUBLE_EQ(*d.altitude_m, 3.5);
   EXPECT_DOUBLE_EQ(d.time_since_last_ms, 140.5);
+}
+
+// The velocity reports' fixed-key scanner against nlohmann-json alone: the same answer on the
+// documented examples, on every truncation of them and on every single-byte change (each
+// printable ASCII byte and a few others at every position of the velocity report).
+TEST(WlJsonScanner, DecodesExactlyAsTheGeneralParser) {
+  for (const std::string& doc : {kWlVelocity, kWlPosition, kWlResponse}) {
+    const std::string line = doc.substr(0, doc.find_first_of("\r\n"));
+    EXPECT_TRUE(wl_test::decoders_agree(line)) << line;
+    for (std::size_t n = 0; n < line.size(); ++n) ASSERT_TRUE(wl_test::decoders_agree(line.substr(0, n))) << n;
+  }
+  const std::string v = kWlVelocity.substr(0, kWlVelocity.find('\n'));
+  static constexpr char kOdd[] = {'\0', '\t', '\n', '\\', '\x7f', '\xc3', '\xff'};
+  for (std::size_t at = 0; at < v.size(); ++at) {
+    std::string m = v;
+    for (int ch = 0x20; ch < 0x7f; ++ch) {
+      m[at] = static_cast<char>(ch);
+      ASSERT_TRUE(wl_test::decoders_agree(m)) << m;
+    }
+    for (char ch : kOdd) {
+      m[at] = ch;
+      ASSERT_TRUE(wl_test::decoders_agree(m)) << at << " " << static_cast<int>(ch);
+    }
+  }
+  // Numbers at the edges of the scanner's range, and escapes it leaves to nlohmann.
+  for (const char* vx : {"0", "-0", "-0.0", "1e400", "-1e-400", "18446744073709551615", "18446744073709551616",
+                         "-9223372036854775808", "-9223372036854775809", "1E+2", "01", "1.", ".5", "-", "2e"}) {
+    const std::string line = std::string(R"({"type":"velocity","vx":)") + vx +
+                             R"(,"vy":0,"vz":0,"fom":0.01,"velocity_valid":true,"time_of_validity":)" + vx + "}";
+    EXPECT_TRUE(wl_test::decoders_agree(line)) << line;
+  }
+  EXPECT_TRUE(wl_test::decoders_agree(R"({"type":"velocity","vx":0,"vy":0,"vz":0,"fom":0.01,"velocity_valid":true,"tracking_mode":"w\u0061ter"})"));
+  EXPECT_TRUE(wl_test::decoders_agree(R"({"type":"velocity","vx":0,"vy":0,"vz":0,"fom":0.01,"velocity_valid":true,"vx":0.5})"));
 }

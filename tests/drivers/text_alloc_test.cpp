@@ -1,10 +1,9 @@
 // SPDX-License-Identifier: Apache-2.0
 // "Never allocates per message": counts heap allocations made while the
 // parsers run over a stream (global operator new replaced in this binary
-// only). NMEA, PD6, Water Linked serial, depth ($PRVAT) and Keller must make
-// none after construction. Water Linked JSON is measured and reported: it
-// uses nlohmann-json's SAX parser, whose lexer allocates its token buffer
-// (documented deviation in drivers/dvl/wl_json.hpp).
+// through tests/common/counting_new). NMEA, PD6, Water Linked serial, depth ($PRVAT) and Keller must make
+// none after construction, and Water Linked JSON none per velocity report (its
+// fixed-key scanner; other reports go through nlohmann-json, which may).
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -20,19 +19,7 @@
 #include "drivers/dvl/wl_serial.hpp"
 #include "drivers/nmea/encoder.hpp"
 #include "drivers/nmea/parser.hpp"
-
-namespace {
-std::atomic<long> g_allocs{0};
-std::atomic<bool> g_counting{false};
-}  // namespace
-
-void* operator new(std::size_t n) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocs.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "tests/common/counting_new.hpp"
 
 namespace {
 
@@ -41,8 +28,7 @@ long allocations_while_parsing(const std::string& text, Args&&... args) {
   Parser p(std::forward<Args>(args)...);
   std::span<const std::uint8_t> in(reinterpret_cast<const std::uint8_t*>(text.data()), text.size());
   long good = 0;
-  g_allocs = 0;
-  g_counting = true;
+  const std::uint64_t before = test_support::heap_allocations();
   while (!in.empty()) {
     const std::size_t n = std::min<std::size_t>(in.size(), 7);  // odd chunking
     auto chunk = in.first(n);
@@ -54,9 +40,9 @@ long allocations_while_parsing(const std::string& text, Args&&... args) {
     in = in.subspan(n);
   }
   p.finish();
-  g_counting = false;
+  const std::uint64_t allocations = test_support::heap_allocations() - before;
   EXPECT_GT(good, 0);
-  return g_allocs.load();
+  return static_cast<long>(allocations);
 }
 
 std::string times(const std::string& s, int n) {
@@ -95,13 +81,24 @@ TEST(NoAllocation, DepthPrvatAndKeller) {
   EXPECT_EQ(allocations_while_parsing<drivers::depth::KellerParser>(times(std::string(f.begin(), f.end()), 200)), 0);
 }
 
-TEST(NoAllocation, WlJsonMeasured) {
-  const std::string line =
-      R"({"time":1.0,"vx":0.1,"vy":-0.2,"vz":0.03,"fom":0.002,"altitude":2.5,"velocity_valid":true,"status":0,"type":"velocity","time_of_validity":1638191471563017})"
+TEST(NoAllocation, WlJsonVelocityReports) {
+  // The documented json_v3.1/v3.2 velocity report (Water Linked "DVL A50/A125 TCP JSON API"),
+  // with the keys longer than nlohmann's small-string buffer, and its water-track variant.
+  const std::string bottom =
+      R"({"time":106.3,"vx":-3.1e-05,"vy":5.3e-05,"vz":0.0001,"fom":0.00203,"altitude":0.4,)"
+      R"("covariance":[[2.6e-05,-3.2e-06,-1.2e-06],[-3.2e-06,5.4e-05,1.8e-05],[-1.2e-06,1.8e-05,1.9e-06]],)"
+      R"("transducers":[{"id":0,"velocity":0.0012,"distance":0.478,"rssi":-30.5,"nsd":-88.2,"beam_valid":true},)"
+      R"({"id":1,"velocity":-0.0016,"distance":0.43,"rssi":-31.0,"nsd":-88.4,"beam_valid":true},)"
+      R"({"id":2,"velocity":-0.0011,"distance":0.41,"rssi":-30.9,"nsd":-88.0,"beam_valid":true},)"
+      R"({"id":3,"velocity":0.0008,"distance":0.45,"rssi":-31.2,"nsd":-88.1,"beam_valid":true}],)"
+      R"("velocity_valid":true,"status":0,"format":"json_v3.1","type":"velocity",)"
+      R"("time_of_validity":1638191471563017,"time_of_transmission":1638191471752336})"
       "\n";
-  const long n = allocations_while_parsing<drivers::dvl::WlJsonParser>(times(line, 100));
-  std::printf("[ alloc ] WL JSON: %.2f heap allocations per message (nlohmann lexer token buffer)\n", n / 100.0);
-  EXPECT_LE(n, 100 * 16);  // bounded: a few per message, never growing with the stream
+  const std::string water =
+      R"({"time":99.1,"vx":0.5,"vy":-0.1,"vz":0.02,"fom":0.01,"altitude":-1.0,"velocity_valid":false,)"
+      R"("status":0,"tracking_mode":"water","type":"velocity_water"})"
+      "\n";
+  EXPECT_EQ(allocations_while_parsing<drivers::dvl::WlJsonParser>(times(bottom + water, 100)), 0);
 }
 
 }  // namespace

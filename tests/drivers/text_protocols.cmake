@@ -40,8 +40,6 @@ target_link_libraries(test_drivers_depth PRIVATE drivers_depth GTest::gtest_main
 gtest_discover_tests(test_drivers_depth TEST_PREFIX "drivers_depth." PROPERTIES LABELS drivers)
 
 add_executable(test_drivers_text_alloc "${_tp_dir}/text_alloc_test.cpp")
-target_link_libraries(test_drivers_text_alloc PRIVATE drivers_nmea drivers_dvl drivers_depth GTest::gtest_main navd_warnings)
+target_link_libraries(test_drivers_text_alloc PRIVATE drivers_nmea drivers_dvl drivers_depth navd_counting_new GTest::gtest_main
+                      navd_warnings)
 gtest_discover_tests(test_drivers_text_alloc TEST_PREFIX "drivers_common." PROPERTIES LABELS drivers)
-# GCC flags the replaced global operator new/delete pair as mismatched when it
-# inlines library code (false positive for a replacement allocator).
-target_compile_options(test_drivers_text_alloc PRIVATE -Wno-mismatched-new-delete)

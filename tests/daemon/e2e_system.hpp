@@ -248,25 +248,6 @@ inline int connect_loopback(int port) {
   return -1;
 }
 
-/// Connects to 127.0.0.1:port and returns what arrives within `wall`.
-inline std::string read_tcp(int port, std::chrono::milliseconds wall) {
-  const int s = connect_loopback(port);
-  std::string text;
-  if (s >= 0) {
-    const auto end = std::chrono::steady_clock::now() + wall;
-    while (std::chrono::steady_clock::now() < end) {
-      pollfd p{s, POLLIN, 0};
-      if (poll(&p, 1, 100) <= 0) continue;
-      char buf[4096];
-      const ssize_t n = read(s, buf, sizeof buf);
-      if (n <= 0) break;
-      text.append(buf, static_cast<std::size_t>(n));
-    }
-    close(s);
-  }
-  return text;
-}
-
 /// The first status at least `sim_s` simulated seconds (by its UTC) after `from`: the vehicle's
 /// time, not the test's wall clock, says when "a while later" is reached.
 inline std::optional<json> status_after(System& sys, const json& from, double sim_s,

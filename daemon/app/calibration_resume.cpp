@@ -40,8 +40,8 @@ bool CalibrationResumer::on_reply(const EngineReply& r) {
 }
 
 void CalibrationResumer::tick(const NavSnapshot& s, double now_s) {
-  if (!(within_s_ > 0.0) || pending_id_) return;  // off, or the resume not applied yet
-  if (s.calibration.mode == nav::CalibrationMode::Calibrate) {
+  if (pending_id_) return;  // the resume not applied yet
+  if (within_s_ > 0.0 && s.calibration.mode == nav::CalibrationMode::Calibrate) {
     if (now_s - last_write_s_ < kPeriod_s) return;
     last_write_s_ = now_s;
     record::CalibrationCheckpoint c;
@@ -52,7 +52,7 @@ void CalibrationResumer::tick(const NavSnapshot& s, double now_s) {
     writer_.offer(c);
     file_may_exist_ = true;
   } else if (file_may_exist_) {
-    writer_.discard();  // accepted, rejected or aborted: nothing to continue
+    writer_.discard();  // accepted, rejected or aborted (or resume off): nothing to continue
     file_may_exist_ = false;
     last_write_s_ = -1e300;
   }

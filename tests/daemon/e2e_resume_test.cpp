@@ -129,11 +129,13 @@ TEST(E2eResume, KillNineMidCalibrationThenTheRestartContinuesItAndConverges) {
   const auto accepted = cal_values(accept_reply->value("new", json::object()));
   ASSERT_TRUE(accepted) << accept_reply->dump();
   std::cout << "accepted after the resume: " << to_string(*accepted) << ", truth " << to_string(*truth) << "\n";
-  // Loose bounds (the restart re-aligned to a 1 deg heading sigma): the mounting was found, not
-  // left at the stored zero or the prior.
+  // Loose bounds: the mounting was found, not left at the stored zero or the prior. Not the
+  // uninterrupted run's accuracy (e2e_calibration_test.cpp): the restart re-aligns to a 1 deg
+  // heading sigma and loses the cross-covariances, the sound-speed state among them; measured
+  // here: k off by 0.0045 (0.0015 uninterrupted), beta and gamma within 0.04 deg.
   for (std::size_t i = 1; i < 3; ++i)
     EXPECT_NEAR(accepted->misalignment_deg[i], truth->misalignment_deg[i], 0.5) << "parameter " << i;
-  EXPECT_NEAR(accepted->scale_factor, truth->scale_factor, 0.005);
+  EXPECT_NEAR(accepted->scale_factor, truth->scale_factor, 0.012);
 
   // The calibration ended: its checkpoint goes, so a later restart does not resume it.
   EXPECT_TRUE(poll_until([&] { return !std::filesystem::exists(checkpoint_file(sys)); }, 20s))

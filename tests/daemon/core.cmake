@@ -29,3 +29,8 @@ gtest_discover_tests(daemon_time_base_test DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 add_executable(daemon_realtime_test "${CMAKE_CURRENT_LIST_DIR}/core_realtime_test.cpp")
 target_link_libraries(daemon_realtime_test PRIVATE navd_core GTest::gtest_main navd_warnings)
 gtest_discover_tests(daemon_realtime_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS daemon)
+
+# Heap allocations per sample in steady state: 0, over the daemon's whole per-sample path.
+add_executable(daemon_steady_alloc_test "${CMAKE_CURRENT_LIST_DIR}/core_steady_alloc_test.cpp")
+target_link_libraries(daemon_steady_alloc_test PRIVATE navd_app sim navd_counting_new GTest::gtest_main navd_warnings)
+gtest_discover_tests(daemon_steady_alloc_test DISCOVERY_TIMEOUT 60 PROPERTIES LABELS daemon)

@@ -18,7 +18,8 @@ add_executable(bench_sim bench_sim.cpp)
 target_link_libraries(bench_sim PRIVATE sim benchmark::benchmark benchmark::benchmark_main navd_warnings)
 
 # The daemon's per-sample path: bytes -> channel (parser, clock, bridge) -> engine -> NMEA.
-add_executable(bench_daemon bench_daemon.cpp)
+# The tests' one counting operator new, compiled in (the bench builds without the tests too).
+add_executable(bench_daemon bench_daemon.cpp ${PROJECT_SOURCE_DIR}/tests/common/counting_new.cpp)
 target_include_directories(bench_daemon PRIVATE ${PROJECT_SOURCE_DIR}/tests/daemon)
 target_link_libraries(bench_daemon PRIVATE navd_app sim benchmark::benchmark navd_warnings)
 # It replaces the global operator new/delete to count allocations (malloc/free underneath); GCC 12

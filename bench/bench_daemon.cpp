@@ -21,19 +21,9 @@
 #include "sim/scenario.hpp"
 #include "sim/sensor_streams.hpp"
 #include "sim/wire_export.hpp"
+#include "tests/common/counting_new.hpp"
 #include "wire_timeline.hpp"
 
-namespace {
-std::atomic<std::uint64_t> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -108,7 +98,7 @@ void BM_DaemonPathPerImuSample(benchmark::State& state) {
   const std::int64_t warm_end = navd_test::kWireMonoOrigin + static_cast<std::int64_t>(warmup_s * 1e9);
   while (i < tl.chunks.size() && tl.chunks[i].t_ns < warm_end) feed(tl.chunks[i++]);
   const std::uint64_t imu0 = sink.imu();
-  const std::uint64_t alloc0 = g_allocations.load();
+  const std::uint64_t alloc0 = test_support::heap_allocations();
   for (auto _ : state) {
     // One IMU sample and whatever aiding arrived with it.
     const std::uint64_t target = sink.imu() + 1;
@@ -119,7 +109,7 @@ void BM_DaemonPathPerImuSample(benchmark::State& state) {
     }
   }
   const double samples = static_cast<double>(sink.imu() - imu0);
-  state.counters["allocs_per_sample"] = static_cast<double>(g_allocations.load() - alloc0) / std::max(samples, 1.0);
+  state.counters["allocs_per_sample"] = static_cast<double>(test_support::heap_allocations() - alloc0) / std::max(samples, 1.0);
   state.counters["realtime_factor"] =
       benchmark::Counter(samples * 0.01, benchmark::Counter::kIsRate);  // simulated seconds per CPU second
   navd::NavSnapshot snap;

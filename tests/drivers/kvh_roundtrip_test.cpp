@@ -9,6 +9,7 @@
 #include <new>
 #include <random>
 
+#include "tests/common/counting_new.hpp"
 #include "drivers/kvh/kvh_convert.hpp"
 #include "kvh_test_util.hpp"
 
@@ -18,20 +19,6 @@ using kvh_test::append;
 using kvh_test::encode;
 using kvh_test::Recorder;
 
-// GCC cannot see that these replacements pair malloc with free.
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-// Counts heap allocations while armed (global operator new replacement).
-namespace {
-std::atomic<bool> g_armed{false};
-std::atomic<long> g_allocs{0};
-}  // namespace
-void* operator new(std::size_t n) {
-  if (g_armed.load(std::memory_order_relaxed)) g_allocs.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 
@@ -139,12 +126,11 @@ TEST(KvhAllocation, NoHeapAllocationWhileParsing) {
   }
   long n = 0;
   KvhParser p;
-  g_allocs = 0;
-  g_armed = true;
+  const std::uint64_t before = test_support::heap_allocations();
   for (std::size_t i = 0; i < stream.size(); i += 13)
     p.feed({std::span(stream).subspan(i, std::min<std::size_t>(13, stream.size() - i)), 0},
            [&](const KvhMessage& m) { n += std::holds_alternative<KvhSample>(m); });
-  g_armed = false;
+  const std::uint64_t allocations = test_support::heap_allocations() - before;
   EXPECT_EQ(n, 300);
-  EXPECT_EQ(g_allocs.load(), 0);
+  EXPECT_EQ(allocations, 0u);
 }

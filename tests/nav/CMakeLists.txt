@@ -7,3 +7,4 @@ foreach(t strapdown_test local_gravity_test increment_corrections_test imu_sampl
   target_link_libraries(nav_${t} PRIVATE nav GTest::gtest_main navd_warnings)
   gtest_discover_tests(nav_${t} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 LABELS nav)
 endforeach()
+target_link_libraries(nav_allocation_test PRIVATE navd_counting_new)

@@ -8,18 +8,8 @@
 #include <new>
 
 #include "simple_scenario.hpp"
+#include "tests/common/counting_new.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace nav;
 using namespace navtest;
@@ -40,7 +30,7 @@ TEST(Allocation, NoHeapAllocationPerSampleOrUpdate) {
     if (k % 20 == 0) dvl.push_back(gen.dvl(cfg.dvl));
     if (k % 100 == 0) gnss.push_back(gen.gnss());
   }
-  const long before = g_allocations.load();
+  const std::uint64_t before = test_support::heap_allocations();
   for (int k = 1; k <= 3000; ++k) {
     nav.propagate(imu[static_cast<std::size_t>(k - 1)]);
     if (k % 20 == 0) nav.update(dvl[static_cast<std::size_t>(k / 20 - 1)]);
@@ -61,6 +51,6 @@ TEST(Allocation, NoHeapAllocationPerSampleOrUpdate) {
       nav.update(d);
     }
   }
-  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(test_support::heap_allocations() - before, 0u);
   EXPECT_GT(nav.solution().counters.count(MeasurementKind::Dvl, UpdateStatus::Accepted), 100u);
 }

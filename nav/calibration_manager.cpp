@@ -199,7 +199,8 @@ void CalibrationManager::start_calibration(Time t) {
 
 bool CalibrationManager::resume_calibration(Time t, const CalibrationResume& r) {
   const auto v = values(r.estimate), s = sigmas(r.estimate);
-  const auto cfg_prior = sigmas(DvlCalibration{{}, 0.0, cfg_.prior_sigma_misalignment_rad, cfg_.prior_sigma_scale_factor});
+  const std::array<double, 4> cfg_prior = {cfg_.prior_sigma_misalignment_rad.x(), cfg_.prior_sigma_misalignment_rad.y(),
+                                           cfg_.prior_sigma_misalignment_rad.z(), cfg_.prior_sigma_scale_factor};
   for (int i = 0; i < 4; ++i) {
     // A sigma above the configured prior would be less than a fresh start knows.
     if (!within_bounds(i, v[i]) || !std::isfinite(s[i]) || !(s[i] > 0.0) || s[i] > cfg_prior[i] * (1.0 + 1e-9)) return false;

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "daemon/app/daemon.hpp"
 
-#include <sys/mman.h>
 #include <time.h>
 
 #include <boost/asio/io_context.hpp>
@@ -133,7 +132,7 @@ class Daemon final : public ControlHandler, public NavInputSink {
   void check_position_wait();
   void on_reply(const EngineReply& r);
   void persist_accept(const EngineReply& r, nlohmann::json& result);
-  void persist_set(const EngineReply& r, nlohmann::json& result);
+  void persist_set(const EngineReply& r);
   /// Saves the store on the saver's thread, then (back on this one) says in `result` and in the
   /// store's message whether it was saved, and replies.
   void save_store_and_reply(const char* what, std::int64_t request_id, nlohmann::json result, ReplyCallback done);
@@ -377,7 +376,7 @@ void Daemon::persist_accept(const EngineReply& r, nlohmann::json& result) {
   result["accepted"] = taken;
 }
 
-void Daemon::persist_set(const EngineReply& r, nlohmann::json& result) {
+void Daemon::persist_set(const EngineReply& r) {
   record::CalibrationEntry e;
   e.calibration = r.stored;
   e.accepted_utc_ns = utc_now_ns();
@@ -429,7 +428,7 @@ void Daemon::on_reply(const EngineReply& r) {
     saved_as = "accepted";
   }
   if (req.cmd == protocol::Command::calibration_set_stored) {
-    persist_set(r, result);
+    persist_set(r);
     saved_as = "set";
   }
   result["stored"] = protocol::to_json(calibration_values(r.stored));

@@ -10,6 +10,7 @@ add_library(navd_record STATIC
   calibration_toml.cpp
   calibration_store.cpp
   calibration_checkpoint.cpp
+  durable_file.cpp
   checkpoint_writer.cpp)
 target_include_directories(navd_record PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(navd_record

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <toml++/toml.h>
 
+#include "daemon/record/durable_file.hpp"
+
 namespace navd::record {
 namespace {
 
@@ -20,8 +22,6 @@ constexpr std::string_view kTempInfix = ".tmp-";
 constexpr std::uintmax_t kMaxFileBytes = 64u << 10;
 /// A wall clock stepped back (NTP, RTC) may date the file slightly in the future.
 constexpr double kFutureSlack_s = 60.0;
-
-std::string errno_text(const std::string& what, int err) { return what + ": " + std::strerror(err); }
 
 toml::array vec3(const nav::Vec3& v) { return toml::array{v.x(), v.y(), v.z()}; }
 
@@ -68,48 +68,6 @@ class Fields {
   std::string name_;
   std::string& error_;
 };
-
-std::optional<std::string> read_small(const std::string& path, std::string* error) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) {
-    *error = errno_text("cannot open", errno);
-    return std::nullopt;
-  }
-  std::string text;
-  char buf[4096];
-  for (;;) {
-    const ssize_t n = ::read(fd, buf, sizeof buf);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      *error = errno_text("cannot read", errno);
-      ::close(fd);
-      return std::nullopt;
-    }
-    if (n == 0) break;
-    text.append(buf, static_cast<std::size_t>(n));
-    if (text.size() > kMaxFileBytes) {
-      *error = "too large to be a checkpoint";
-      ::close(fd);
-      return std::nullopt;
-    }
-  }
-  ::close(fd);
-  return text;
-}
-
-bool write_all(int fd, const std::string& text) {
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      if (n == 0) errno = ENOSPC;
-      return false;
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  return true;
-}
 
 }  // namespace
 
@@ -236,28 +194,7 @@ std::string save_checkpoint(const std::string& path, const CalibrationCheckpoint
   // One writer per process (the daemon's checkpoint thread): the pid keeps two navd on one
   // state directory from sharing a temp file.
   const std::string temp = path + std::string(kTempInfix) + std::to_string(::getpid());
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return errno_text("cannot create " + temp, errno);
-  // On disk before the rename makes it the checkpoint, or a power cut could leave it empty.
-  if (!write_all(fd, text) || ::fsync(fd) != 0) {
-    const std::string m = errno_text("cannot write " + temp, errno);
-    ::close(fd);
-    ::unlink(temp.c_str());
-    return m;
-  }
-  if (::close(fd) != 0 || ::rename(temp.c_str(), path.c_str()) != 0) {
-    const std::string m = errno_text("cannot write or rename " + temp, errno);
-    ::unlink(temp.c_str());
-    return m;
-  }
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd < 0 || ::fsync(dfd) != 0) {
-    const std::string m = errno_text("checkpoint written but cannot sync " + dir.string(), errno);
-    if (dfd >= 0) ::close(dfd);
-    return m;
-  }
-  ::close(dfd);
-  return {};
+  return write_durably(path, temp, text);
 }
 
 CheckpointLoadResult load_checkpoint(const std::string& path, std::int64_t now_unix_ns, double max_age_s) {
@@ -274,7 +211,7 @@ CheckpointLoadResult load_checkpoint(const std::string& path, std::int64_t now_u
     return r;
   }
   std::string error;
-  const std::optional<std::string> text = read_small(path, &error);
+  const std::optional<std::string> text = read_small_file(path, kMaxFileBytes, &error);
   std::optional<CalibrationCheckpoint> c;
   if (text) c = checkpoint_from_toml(*text, &error);
   if (!c) {

@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "daemon/record/calibration_toml.hpp"
+#include "daemon/record/durable_file.hpp"
 
 namespace navd::record {
 namespace {
@@ -20,22 +21,6 @@ namespace {
 /// A calibration file is a few KiB per history entry; anything far larger is not ours.
 constexpr std::uintmax_t kMaxFileBytes = 16u << 20;
 constexpr std::string_view kTempInfix = ".tmp-";
-
-std::string errno_text(const std::string& what, int err) { return what + ": " + std::strerror(err); }
-
-bool write_all(int fd, const std::string& text) {
-  std::size_t done = 0;
-  while (done < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
-    if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      if (n == 0) errno = ENOSPC;
-      return false;
-    }
-    done += static_cast<std::size_t>(n);
-  }
-  return true;
-}
 
 /// The pid in a temp file name of ours ("<target>.tmp-<pid>"), if it is one.
 std::optional<pid_t> temp_pid(const std::string& name, const std::string& prefix) {
@@ -63,35 +48,6 @@ void remove_stale_temps(const std::filesystem::path& target, const std::filesyst
     std::error_code e2;
     if (std::filesystem::is_regular_file(it->symlink_status(e2))) std::filesystem::remove(p, e2);
   }
-}
-
-/// The whole file, or why not: a read error is reported, never taken for an empty file.
-std::optional<std::string> read_whole(const std::string& path, std::string* error) {
-  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-  if (fd < 0) {
-    *error = errno_text(path + ": cannot open", errno);
-    return std::nullopt;
-  }
-  std::string text;
-  char buf[16384];
-  for (;;) {
-    const ssize_t n = ::read(fd, buf, sizeof buf);
-    if (n < 0 && errno == EINTR) continue;
-    if (n < 0) {
-      *error = errno_text(path + ": cannot read", errno);
-      ::close(fd);
-      return std::nullopt;
-    }
-    if (n == 0) break;
-    text.append(buf, static_cast<std::size_t>(n));
-    if (text.size() > kMaxFileBytes) {
-      *error = path + ": too large (grew while being read)";
-      ::close(fd);
-      return std::nullopt;
-    }
-  }
-  ::close(fd);
-  return text;
 }
 
 }  // namespace
@@ -144,7 +100,7 @@ LoadResult load_calibration(const std::string& path, const StoreLimits& limits) 
     result.message = path + (ec ? ": " + ec.message() : ": too large (" + std::to_string(size) + " bytes)");
     return result;
   }
-  const std::optional<std::string> text = read_whole(path, &result.message);
+  const std::optional<std::string> text = read_small_file(path, kMaxFileBytes, &result.message);
   if (!text) return result;
   return from_toml(*text, path, limits);
 }
@@ -164,37 +120,8 @@ SaveResult save_calibration(const std::string& path, const StoredCalibration& st
   const fs::path temp = target.string() + std::string(kTempInfix) + std::to_string(::getpid());
   remove_stale_temps(target, temp);
 
-  const int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) {
-    result.message = errno_text("cannot create " + temp.string(), errno);
-    return result;
-  }
-  // The data must be on disk before the rename makes it the calibration, or a power cut could
-  // leave the new name pointing at an empty file.
-  if (!write_all(fd, text) || ::fsync(fd) != 0) {
-    result.message = errno_text("cannot write " + temp.string(), errno);
-    ::close(fd);
-    ::unlink(temp.c_str());
-    return result;
-  }
-  if (::close(fd) != 0) {
-    result.message = errno_text("cannot write " + temp.string(), errno);
-    ::unlink(temp.c_str());
-    return result;
-  }
-  if (::rename(temp.c_str(), target.c_str()) != 0) {
-    result.message = errno_text("cannot rename " + temp.string() + " to " + path, errno);
-    ::unlink(temp.c_str());
-    return result;
-  }
-  // The rename itself is durable only once the directory is synced.
-  const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (dfd < 0 || ::fsync(dfd) != 0) {
-    result.message = errno_text("saved " + path + " but cannot sync " + dir.string(), errno);
-    if (dfd >= 0) ::close(dfd);
-    return result;
-  }
-  ::close(dfd);
+  result.message = write_durably(path, temp.string(), text);
+  if (!result.message.empty()) return result;
   result.ok = true;
   return result;
 }

@@ -9,8 +9,9 @@
 // (a dropped ssh session) and draws the plots again from navd's history at once; after the accept a
 // second calibration is started and navd is stopped (SIGTERM) and started again on the same
 // navd.toml: the panes say "reconnecting", then navtui says the calibration in progress was lost
-// (navd keeps it and its history in memory only), navd's history is empty, and what navd keeps on
-// disk, the stored calibration and its history, is shown again. Screens go to
+// (navd runs with [calibration] resume_within_s = 0: a restart beyond the resume window, so the
+// calibration and its history were in memory only), navd's history is empty, and what navd keeps
+// on disk, the stored calibration and its history, is shown again. Screens go to
 // SCREENS_DIR/screens_system_*.txt, and with NAVTUI_UPDATE_DOCS=1 into docs/tui.md.
 #include <gtest/gtest.h>
 #include <sys/socket.h>
@@ -133,7 +134,11 @@ TEST(TuiSystem, PilotCalibratesWithKeysAndTheStoreHoldsWhatWasAccepted) {
   // 10x as scripts/run.sh: at 20x a loaded 2-core machine starves navd and the solution suffers.
   navd_e2e::System sys({10.0, 300.0, {"--seed", "7", "--misalignment-deg", "0.69,-2.19,1.36", "--scale-factor", "0.054",
                                       "--hold-after-s", "600"}});
-  ASSERT_TRUE(sys.start()) << sys.logs();
+  // The restart below is one beyond the resume window: navd does not continue the calibration
+  // from its checkpoint (that path is E2eResume's), so navtui's "lost" path is what is shown.
+  ASSERT_TRUE(sys.start_emulator()) << sys.logs();
+  sys.append_to_config("[calibration]\nresume_within_s = 0.0\n");
+  ASSERT_TRUE(sys.start_navd()) << sys.logs();
   const std::string socket = "--socket " + quote(sys.socket_path());
   Tmux small(sys.dir(), 80, 24, "C.UTF-8", socket);
   Tmux large(sys.dir(), 160, 48, "C.UTF-8", socket);

@@ -5,7 +5,8 @@
 # client reading; once navd navigates, for WINDOW seconds (default 60): navd's CPU (utime + stime
 # of both threads from /proc/PID/stat), RSS (VmRSS, VmHWM), the time-sync offset and jitter
 # against the emulated PPS (navctl status, every 10 s), and navd's own output-latency line
-# (IMU bytes received -> NMEA handed to the sinks, p50 / p99 / max).
+# (IMU bytes received -> NMEA handed to the sinks, p50 / p99 / max), with the real-time settings
+# the unit uses when run as root (below).
 #   scripts/measure-live.sh [WINDOW_S]      (builds first; NAVD_BUILD_DIR to use another build)
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -27,6 +28,19 @@ trap 'exit 130' INT TERM
 emu_pid=$!
 for _ in $(seq 1 200); do [[ -s "$run/navd.toml" ]] && break; sleep 0.1; done
 [[ -s "$run/navd.toml" ]] || { echo "the emulator did not start: $(cat "$run/emulate.log")" >&2; exit 1; }
+# The real-time settings navd ships with (config/navd.toml [realtime]: SCHED_FIFO priority 20,
+# mlockall), as the systemd unit runs it; they need root (CAP_SYS_NICE, CAP_IPC_LOCK).
+# NAVD_MEASURE_RT=0 measures with normal scheduling instead.
+if [[ "${NAVD_MEASURE_RT:-1}" != 0 ]]; then
+  if [[ "$(id -u)" -eq 0 ]]; then
+    sed -i 's/^priority = 0$/priority = 20/; s/^lock_memory = false$/lock_memory = true/' "$run/navd.toml"
+    echo "real-time setup: SCHED_FIFO priority 20 on the navigation thread, mlockall"
+  else
+    echo "real-time setup: not root, so normal scheduling and no mlockall (run as root to measure with them)"
+  fi
+else
+  echo "real-time setup: off (NAVD_MEASURE_RT=0)"
+fi
 "$build/daemon/app/navd" --config "$run/navd.toml" 2>"$run/navd.log" &
 navd_pid=$!
 navctl=("$build/daemon/navctl/navctl" --socket "$run/navd.sock")

@@ -82,6 +82,8 @@ void write_filter(TomlWriter& w, const nav::NavigatorConfig& nav) {
   w.key("max_latency_s", nav.max_latency_s);
   w.key("history_capacity", as_int(nav.history_capacity));
   w.key("covariance_interval_s", nav.covariance_interval_s);
+  w.key("imu_gap_accel_sigma_mps2", nav.imu_gap_accel_sigma_mps2);
+  w.key("imu_gap_rate_sigma_deg_per_s", in_file_units(nav.imu_gap_rate_sigma_radps, kDeg));
   w.table("filter.gate_probability_by_kind");
   for (std::size_t k = 0; k < kGateKindNames.size(); ++k) w.key(kGateKindNames[k], nav.gate_probability_by_kind[k]);
 }
@@ -220,6 +222,8 @@ void write_sensor(TomlWriter& w, const SensorOptions& s, const nav::NavigatorCon
       w.key("scale_drift_tau_s", nav.dvl.scale_drift_tau_s);
       w.key("lever_arm_sigma_m", nav.dvl.lever_arm_sigma_m);
       w.key("estimate_lever_arm", nav.dvl.estimate_lever_arm);
+      w.key("time_offset_random_walk_s_per_sqrt_s", nav.dvl.time_offset_process_s_per_sqrt_s);
+      w.key("reset_max_reported_sigma_mps", nav.dvl.reset_max_reported_sigma_mps);
       break;
     case SensorKind::depth:
       w.table("sensor.noise");

@@ -112,6 +112,10 @@ void read_filter(TableReader t, nav::NavigatorConfig& nav) {
   t.real("max_latency_s", nav.max_latency_s, Range::above(0.0, 10.0));
   t.integer("history_capacity", nav.history_capacity, 8, 1 << 20);
   t.real("covariance_interval_s", nav.covariance_interval_s, Range::above(0.0, 1.0));
+  // What the vehicle may do while IMU samples are lost (nav::NavigatorConfig: the covariance
+  // grows by it over the outage).
+  t.real("imu_gap_accel_sigma_mps2", nav.imu_gap_accel_sigma_mps2, Range::above(0.0, 100.0));
+  t.real("imu_gap_rate_sigma_deg_per_s", nav.imu_gap_rate_sigma_radps, Range::above(0.0, 360.0), kDeg);
   t.finish();
 }
 

@@ -170,6 +170,8 @@ void read_dvl(TableReader t, SensorOptions& s, SensorNavParts& n) {
   t.real("scale_drift_tau_s", n.dvl.scale_drift_tau_s, Range::positive());
   t.real("lever_arm_sigma_m", n.dvl.lever_arm_sigma_m, Range::closed(0.0, 1.0));
   t.boolean("estimate_lever_arm", n.dvl.estimate_lever_arm);
+  t.real("time_offset_random_walk_s_per_sqrt_s", n.dvl.time_offset_process_s_per_sqrt_s, Range::closed(0.0, 0.1));
+  t.real("reset_max_reported_sigma_mps", n.dvl.reset_max_reported_sigma_mps, Range::positive());
   if (n.dvl.estimate_lever_arm && !(n.dvl.lever_arm_sigma_m > 0.0))
     t.error("estimate_lever_arm", "needs lever_arm_sigma_m > 0 (the survey accuracy is the estimate's prior)");
   t.finish();

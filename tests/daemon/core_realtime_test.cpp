@@ -23,18 +23,13 @@
 #include "daemon/core/memory_lock.hpp"
 #include "daemon/core/nav_thread.hpp"
 
+#include "tests/daemon/process_util.hpp"
+
 namespace {
 
 using namespace std::chrono_literals;
 
-bool wait_until(const std::function<bool()>& pred, std::chrono::milliseconds timeout = 60s) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    if (pred()) return true;
-    std::this_thread::sleep_for(2ms);
-  }
-  return pred();
-}
+using navd_test::wait_until;
 
 struct Observed {
   int policy = -1;

@@ -25,18 +25,13 @@
 #include "tests/common/temp_dir.hpp"
 #include "tests/daemon/nav_thread_stall.hpp"
 
+#include "tests/daemon/process_util.hpp"
+
 namespace {
 
 using namespace std::chrono_literals;
 
-bool wait_until(const std::function<bool()>& pred, std::chrono::milliseconds timeout = 60s) {
-  const auto end = std::chrono::steady_clock::now() + timeout;
-  while (std::chrono::steady_clock::now() < end) {
-    if (pred()) return true;
-    std::this_thread::sleep_for(5ms);
-  }
-  return pred();
-}
+using navd_test::wait_until;
 
 /// What systemd would receive: a datagram socket at NOTIFY_SOCKET, counting WATCHDOG=1.
 class FakeNotifySocket {

@@ -107,7 +107,8 @@ inline int run_command(const std::string& cmd, std::string* out = nullptr) {
   return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
 }
 
-inline bool wait_until(const std::function<bool()>& pred, std::chrono::milliseconds timeout) {
+/// Polls pred every 50 ms until it holds or the (generous) deadline passes.
+inline bool wait_until(const std::function<bool()>& pred, std::chrono::milliseconds timeout = std::chrono::seconds(60)) {
   const auto end = std::chrono::steady_clock::now() + timeout;
   while (std::chrono::steady_clock::now() < end) {
     if (pred()) return true;

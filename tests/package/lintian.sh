@@ -18,8 +18,16 @@ set +e
 tags=$(lintian --display-info --fail-on error,warning,info "${changes[0]}" 2>&1)
 rc=$?
 tags=$(grep -v '^running with root privileges is not recommended!$' <<<"$tags" || true)
+printed="$tags"
+# The per-binary spelling-error-in-binary overrides (debian/*.lintian-overrides says why) cover
+# compiler fragments that come and go with the code: one that no longer matches (lintian says
+# "mismatched-override" when another binary of the package still has the tag, "unused-override"
+# when none has) is not a defect; nor is lintian's "N:" note that counts them.
+tags=$(grep -Ev '^N: |^[IW]: [a-z-]+: (unused|mismatched)-override spelling-error-in-binary \* \[usr/bin/[a-z]+\] ' <<<"$tags" || true)
 set -e
-if ((rc != 0)) || [[ -n "$tags" ]]; then
+# lintian's exit status counts the tags filtered above as well: it fails alone only when it
+# printed nothing (it could not run).
+if [[ -n "$tags" ]] || { ((rc != 0)) && [[ -z "$printed" ]]; }; then
   printf '%s\n' "$tags"
   echo "lintian: $(grep -c '^[EWI]:' <<<"$tags" || true) tags (exit $rc)" >&2
   exit 1

@@ -16,6 +16,7 @@ add_library(nav STATIC
   measurement_models.cpp
   motion_alignment.cpp
   navigator.cpp
+  navigator_state.cpp
   noise_scale.cpp
   predicted_drift.cpp
   seawater.cpp

@@ -163,6 +163,7 @@ double scale_factor_sigma_floor(double prior_sigma, double sound_speed_sigma, do
 
 class CalibrationManager {
  public:
+  friend struct StateAccess;  // a recording's checkpoint (nav/navigator_state.cpp)
   CalibrationManager(const CalibrationConfig& cfg, EskfCore& eskf, const DvlCalibration& stored);
 
   /// Restart the DVL states from the stored values with the prior uncertainty; estimate online.

@@ -22,6 +22,7 @@ namespace nav {
 
 class CovariancePropagator {
  public:
+  friend struct StateAccess;  // a recording's checkpoint (nav/navigator_state.cpp)
   /// The decays of the uncoupled states (-1/tau, 0 for a constant), taken from the taus.
   explicit CovariancePropagator(const ErrorModelTaus& taus);
 

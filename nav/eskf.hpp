@@ -31,6 +31,7 @@ class FilterObserver;  // nav/filter_observer.hpp
 
 class EskfCore {
  public:
+  friend struct StateAccess;  // a recording's checkpoint (nav/navigator_state.cpp)
   explicit EskfCore(const NavigatorConfig& cfg);
 
   /// Whole-value reset (alignment result or known start) with a diagonal P.

@@ -25,6 +25,7 @@ struct CorrectedIncrement {
 /// Keeps the previous interval's increments that the two-sample terms need.
 class IncrementCorrector {
  public:
+  friend struct StateAccess;  // a recording's checkpoint (nav/navigator_state.cpp)
   /// Corrects the increments of the next interval (uniform intervals assumed, as the two-sample
   /// formulas are) and remembers them for the one after.
   CorrectedIncrement next(const Vec3& dtheta_b_rad, const Vec3& dvel_b_mps);

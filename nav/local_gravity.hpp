@@ -18,6 +18,7 @@ namespace nav {
 
 class LocalGravity {
  public:
+  friend struct StateAccess;  // a recording's checkpoint (nav/navigator_state.cpp)
   static constexpr double kMaxHeightStep_m = 10.0;
   static constexpr double kMaxNorthStep_m = 200.0;
 

@@ -10,6 +10,7 @@
 #include "nav/eskf.hpp"
 #include "nav/filter_observer.hpp"
 #include "nav/input_log.hpp"
+#include "nav/navigator_checkpoint.hpp"
 
 namespace nav {
 
@@ -83,24 +84,6 @@ bool plausible(const Geodetic& g) {
 }
 bool positive_finite(const Vec3& v) { return v.allFinite() && (v.array() > 0.0).all(); }
 }  // namespace
-
-/// What a replay restores: the filter and everything of the Navigator's that an input changes.
-struct Navigator::Checkpoint {
-  std::uint64_t seq = 0;  ///< the first input logged after it
-  std::unique_ptr<EskfCore> eskf;
-  std::unique_ptr<CalibrationManager> calibration;
-  Solution solution;
-  std::array<RejectionWatch, 5> watches;
-  SurfaceWatch surface;
-  SoundSpeed sound_speed;
-  bool have_sound_speed = false, sound_speed_applied = false;
-  double sound_speed_assumed_mps = 0.0;
-  NoiseScaleEstimator dvl_noise_bottom, dvl_noise_water;
-  explicit Checkpoint(const NavigatorConfig& cfg)
-      : eskf(std::make_unique<EskfCore>(cfg)),
-        calibration(std::make_unique<CalibrationManager>(cfg.calibration, *eskf, DvlCalibration{})),
-        surface(cfg) {}
-};
 
 Navigator::Navigator(const NavigatorConfig& config, const DvlCalibration& stored)
     : config_(config),

@@ -10,12 +10,14 @@
 // Pure and deterministic: no I/O, no threads, no clocks; no heap allocation per sample.
 #pragma once
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "nav/calibration_manager.hpp"
 #include "nav/measurement_models.hpp"
 #include "nav/config.hpp"
 #include "nav/measurements.hpp"
+#include "nav/navigator_state.hpp"
 #include "nav/noise_scale.hpp"
 #include "nav/solution.hpp"
 #include "nav/surface_watch.hpp"
@@ -39,6 +41,7 @@ class EskfCore;  // the error-state filter (nav/eskf.hpp)
 class FilterObserver;  // nav/filter_observer.hpp
 class Aligner;   // alignment state machine (nav/alignment.hpp)
 class InputLog;  // the inputs of the replay window (nav/input_log.hpp)
+class HeldNavigatorState;
 
 class Navigator {
  public:
@@ -80,7 +83,18 @@ class Navigator {
   /// recorder; nullptr: none, the default). Not owned.
   void set_filter_observer(FilterObserver* observer);
 
+  /// The whole state (what a roll-back checkpoint holds) as plain values. It allocates: on the
+  /// navigation thread hold_state() and let another thread turn the copy into values.
+  void save_state(NavigatorState& out) const;
+  /// Copies the present state into `into`, no allocation (the navigation thread, on request).
+  void hold_state(HeldNavigatorState& into) const;
+  /// Continue from a save_state() of a navigator with this configuration. False with `error`
+  /// naming the field that does not fit: the navigator is then unchanged.
+  bool restore_state(const NavigatorState& in, std::string& error);
+
  private:
+  friend struct StateAccess;  // nav/navigator_state.cpp
+  friend class HeldNavigatorState;
   void publish();
   bool filter_running() const { return solution_.phase == AlignPhase::Fine || solution_.phase == AlignPhase::Navigating; }
   UpdateResult finish(MeasurementKind k, const UpdateResult& r);
@@ -160,6 +174,20 @@ class Navigator {
   std::size_t checkpoint_head_ = 0, checkpoint_count_ = 0;
   FilterObserver* observer_ = nullptr;  ///< told of checkpoints and roll-backs too
   std::uint32_t calibration_generation_ = 0;
+};
+
+/// A navigator's state copied aside (Navigator::hold_state), allocated once for a configuration:
+/// the navigation thread copies into it, another thread turns it into values.
+class HeldNavigatorState {
+ public:
+  explicit HeldNavigatorState(const NavigatorConfig& config);
+  ~HeldNavigatorState();
+  void save(NavigatorState& out) const;  ///< allocates
+  const Solution& solution() const;
+
+ private:
+  friend class Navigator;
+  std::unique_ptr<Navigator::Checkpoint> c_;
 };
 
 }  // namespace nav

@@ -27,6 +27,7 @@ namespace nav {
 
 class NoiseScaleEstimator {
  public:
+  friend struct StateAccess;  // a recording's checkpoint (nav/navigator_state.cpp)
   static constexpr int kMaxWindow = 128;
   /// window: pairs of pings used (clamped to [8, kMaxWindow]); pings further apart than
   /// max_pair_gap_s are not paired (the drift no longer cancels).

@@ -28,6 +28,7 @@ struct Increments {
 
 class Strapdown {
  public:
+  friend struct StateAccess;  // a recording's checkpoint (nav/navigator_state.cpp)
   /// Starts from s; the next step has no previous increments (first-sample coning terms are zero).
   void reset(const NavState& s);
   /// Advances the state over one interval ending at t with increments inc.

@@ -13,6 +13,7 @@ namespace nav {
 
 class SurfaceWatch {
  public:
+  friend struct StateAccess;  // a recording's checkpoint (nav/navigator_state.cpp)
   enum class Verdict : std::uint8_t {
     Use,        ///< surfaced: the normal gate decides
     Submerged,  ///< the antenna is under water: refuse

@@ -109,6 +109,35 @@ Trajectory figure_eight_then_transit(const TrajectoryOptions& o, Rng* rng) {
   return Trajectory("traj03-transit", std::move(b.segs));
 }
 
+/// Survey lines between the two calibrations of traj03x2: parallel legs joined by alternating
+/// 180-degree turns (100 m line spacing), sized so the lines last kSurvey_s at the cruise speed.
+/// An odd number of legs ends on the heading it started with.
+void add_survey_lines(Builder& b, const TrajectoryOptions& o) {
+  constexpr double kSurvey_s = 3600.0;
+  constexpr int kLegs = 5;
+  constexpr double kLineTurnRadius_m = 50.0;
+  const double turns_m = (kLegs - 1) * b.turn_m(180, kLineTurnRadius_m);
+  const double leg_m = positive((kSurvey_s * o.speed_mps - turns_m) / kLegs, "traj03x2 survey (speed too low for its turns)");
+  for (int i = 0; i < kLegs; ++i) {
+    b.leg(leg_m);
+    if (i + 1 < kLegs) b.arc(i % 2 == 0 ? 180 : -180, kLineTurnRadius_m);
+  }
+}
+
+/// A calibration on a recording twice, an hour apart: traj03's figure-eight (length_m, default
+/// the paper's 2400 m), an hour of survey lines, and the same figure-eight again.
+Trajectory eight_survey_eight(const TrajectoryOptions& o, Rng* rng) {
+  Builder b{o, rng, {}};
+  add_figure_eight(b, o);
+  add_survey_lines(b, o);
+  // The second eight without a second start from rest: its first segment is traj03's start-up.
+  Builder second{o, rng, {}};
+  add_figure_eight(second, o);
+  b.segs.insert(b.segs.end(), second.segs.begin() + 1, second.segs.end());
+  b.stop();
+  return Trajectory("traj03x2", std::move(b.segs));
+}
+
 Trajectory straight_line(const TrajectoryOptions& o) {
   Builder b{o, nullptr, {}};
   b.start();
@@ -120,7 +149,7 @@ Trajectory straight_line(const TrajectoryOptions& o) {
 }  // namespace
 
 const std::vector<std::string>& builtin_trajectory_names() {
-  static const std::vector<std::string> names{"traj01", "traj02", "traj03", "traj03-transit", "straight", "stationary", "mission"};
+  static const std::vector<std::string> names{"traj01", "traj02", "traj03", "traj03-transit", "traj03x2", "straight", "stationary", "mission"};
   return names;
 }
 
@@ -130,11 +159,12 @@ Trajectory make_trajectory(const TrajectoryOptions& o, Rng* rng) {
   if (o.name == "traj02") return rectangle(o, rng);
   if (o.name == "traj03") return figure_eight(o, rng);
   if (o.name == "traj03-transit") return figure_eight_then_transit(o, rng);
+  if (o.name == "traj03x2") return eight_survey_eight(o, rng);
   if (o.name == "straight") return straight_line(o);
   if (o.name == "stationary") return Trajectory("stationary", {hold(o.stationary_s)});
   if (o.name == "mission")
     throw std::invalid_argument("trajectory 'mission' is built from the scenario's [mission] and [seabed] (make_truth)");
-  throw std::invalid_argument("unknown trajectory '" + o.name + "' (traj01, traj02, traj03, traj03-transit, straight, stationary, mission)");
+  throw std::invalid_argument("unknown trajectory '" + o.name + "' (traj01, traj02, traj03, traj03-transit, traj03x2, straight, stationary, mission)");
 }
 
 }  // namespace sim

@@ -6,6 +6,9 @@
 //   traj02  rectangle (2:1), four right 90-degree turns, back to the start corner
 //   traj03  figure-eight, twice: right 270, crossing leg, left 270 (legs equal to the radius so
 //           each eight closes on itself)
+//   traj03-transit  the 2400 m figure-eight, then a straight transit to length_m
+//   traj03x2  traj03's figure-eight (length_m), an hour of survey lines (five parallel legs, 100 m
+//             apart, alternating 180-degree turns), then the same figure-eight again
 //   straight  accelerate, straight line, decelerate
 //   stationary  at rest for the requested duration
 //   mission  calibration, dive, survey, ascent (sim/mission.hpp; built by make_truth from the

@@ -10,7 +10,7 @@ namespace sim {
 
 void add_scenario_options(CLI::App& app, CliOverrides& o) {
   app.add_option("--scenario", o.scenario_file, "scenario TOML file (config/sim/*.toml)");
-  app.add_option("--trajectory", o.trajectory, "traj01 | traj02 | traj03 | traj03-transit | straight | stationary | mission");
+  app.add_option("--trajectory", o.trajectory, "traj01 | traj02 | traj03 | traj03-transit | traj03x2 | straight | stationary | mission");
   app.add_option("--seed", o.seed, "master random seed");
   app.add_option("--misalignment-deg", o.misalignment_deg, "true DVL misalignment alpha,beta,gamma (deg)")
       ->delimiter(',')

@@ -2,7 +2,7 @@
 # Simulator tests (sim/): one program per file.
 foreach(t strapdown_reproduction_test trajectory_test sensor_noise_test scenario_test export_test run_test
         wire_export_test montecarlo_report_test montecarlo_shard_test
-        mission_test mission_sensors_test)
+        mission_test mission_sensors_test eight_survey_eight_test)
   add_executable(sim_${t} ${CMAKE_CURRENT_LIST_DIR}/${t}.cpp)
   target_link_libraries(sim_${t} PRIVATE sim GTest::gtest_main navd_warnings)
   target_compile_definitions(sim_${t} PRIVATE NAVD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

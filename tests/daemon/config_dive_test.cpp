@@ -6,24 +6,18 @@
 #include <cmath>
 #include <string>
 
-#include "daemon/config/config_loader.hpp"
-#include "daemon/config/resolved_toml.hpp"
+#include "config_test_util.hpp"
 
 namespace navd {
 namespace {
 
+using test::errors_of;
+using test::expect_refused;
+using test::replaced;
+
 constexpr double kDeg = M_PI / 180.0;
 
-const std::string kImu = R"([[sensor]]
-kind = "imu"
-protocol = "kvh1750"
-[sensor.transport]
-kind = "serial"
-device = "/dev/ttyUSB0"
-)";
-
-const std::string kDive = kImu + R"(
-[[sensor]]
+const std::string kDive = test::config_with_sensors(R"([[sensor]]
 kind = "usbl"
 protocol = "psimssb"
 lever_arm_m = [-0.5, 0.0, -0.3]
@@ -67,13 +61,7 @@ port = 10121
 [sensor.dvl]
 current_sigma_mps = 0.5
 current_tau_s = 0.0
-)";
-
-std::string errors_of(const ConfigResult& r) {
-  std::string s;
-  for (const ConfigError& e : r.errors) s += e.to_string() + "\n";
-  return s;
-}
+)");
 
 TEST(ConfigDive, UsblAndSoundVelocityLoadIntoTheNavigatorAndRoundTrip) {
   const ConfigResult r = parse_config(kDive, "dive.toml");
@@ -101,38 +89,19 @@ TEST(ConfigDive, UsblAndSoundVelocityLoadIntoTheNavigatorAndRoundTrip) {
   EXPECT_DOUBLE_EQ(sv.sound_velocity.sigma_mps, 0.4);
   EXPECT_EQ(sv.sound_velocity.untagged_pressure_unit, drivers::sound_velocity::PressureUnit::metres);
 
-  // The resolved file reads back to the same configuration.
-  const ConfigResult again = parse_config(resolved_toml(c), "dive.toml");
-  ASSERT_TRUE(again.errors.empty()) << errors_of(again);
-  EXPECT_EQ(resolved_toml(*again.config), resolved_toml(c));
+  test::expect_round_trip(c, "dive.toml");
 }
 
 TEST(ConfigDive, Refusals) {
-  auto expect = [](const std::string& text, const std::string& what) {
-    const ConfigResult r = parse_config(text, "bad.toml");
-    EXPECT_NE(errors_of(r).find(what), std::string::npos) << "wanted: " << what << "\ngot:\n" << errors_of(r);
-  };
-  std::string t = kDive;
-  t.replace(t.find("protocol = \"psimssb\""), 20, "protocol = \"minisvs\"");
-  expect(t, "protocol minisvs is not valid for kind usbl (valid: gga-usbl, ptsag, psimssb)");
-  t = kDive;
-  t.replace(t.find("topside_lon_deg = 10.3\n"), 23, "");
-  expect(t, "needs both topside_lat_deg and topside_lon_deg");
-  t = kDive;
-  t.replace(t.find("transponder = \"B01\""), 19, "transponder = \"TOOLONGNAME\"");
-  expect(t, "at most 7 characters");
-  t = kDive;
-  t.replace(t.find("use_depth = true"), 16, "hold_for_gst = true");
-  expect(t, "applies only to protocol gga-usbl");
-  t = kDive;
-  t.replace(t.find("untagged_pressure_unit = \"m\""), 28, "untagged_pressure_unit = \"psi\"");
-  expect(t, "dbar, m, ft");
-  t = kDive;
-  t.replace(t.find("sigma_mps = 0.4"), 15, "sigma_mps = -1.0");
-  expect(t, "sigma_mps");
+  expect_refused(replaced(kDive, "protocol = \"psimssb\"", "protocol = \"minisvs\""),
+                 "protocol minisvs is not valid for kind usbl (valid: gga-usbl, ptsag, psimssb)");
+  expect_refused(replaced(kDive, "topside_lon_deg = 10.3\n", ""), "needs both topside_lat_deg and topside_lon_deg");
+  expect_refused(replaced(kDive, "transponder = \"B01\"", "transponder = \"TOOLONGNAME\""), "at most 7 characters");
+  expect_refused(replaced(kDive, "use_depth = true", "hold_for_gst = true"), "applies only to protocol gga-usbl");
+  expect_refused(replaced(kDive, "untagged_pressure_unit = \"m\"", "untagged_pressure_unit = \"psi\""), "dbar, m, ft");
+  expect_refused(replaced(kDive, "sigma_mps = 0.4", "sigma_mps = -1.0"), "sigma_mps");
   // A USBL's tables do not belong to another kind.
-  t = kImu + "[sensor.usbl]\nuse_depth = true\n";
-  expect(t, "applies only to kind usbl");
+  expect_refused(test::kImuSensor + "[sensor.usbl]\nuse_depth = true\n", "applies only to kind usbl");
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 #include "nav/eskf.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <Eigen/Cholesky>
@@ -116,101 +117,140 @@ void EskfCore::reset(const NavState& s, const Vec3& sp, const Vec3& sv, const Ve
   }
 }
 
+namespace {
+/// The interval one IMU sample's increments are integrated over.
+struct ImuInterval {
+  double dt_s;
+  Vec3 dtheta_b_rad, dvel_b_mps;
+  double unseen_s;  ///< lost before the sample: the covariance grows by the motion not seen
+};
+
+// Samples lost before this one: the time since the previous sample is longer than the
+// interval its increments span. A short gap is held at this sample's rate (a lost frame
+// or two in a turn loses no heading); a long one is coasted at constant velocity and
+// attitude, since holding a wave's instantaneous roll rate for seconds does more harm than
+// good. Either way the covariance grows by the motion not seen (NavigatorConfig).
+ImuInterval bridge_lost_samples(const ImuSample& s, bool initialised, Time prev_t, Strapdown& ins) {
+  ImuInterval iv{s.dt_s, s.dtheta_b_rad, s.dvel_b_mps, 0.0};
+  if (!initialised) return iv;
+  const double span_s = seconds_between(prev_t, s.t);
+  if (span_s > kImuGapFactor * iv.dt_s) {
+    iv.unseen_s = span_s - iv.dt_s;
+    if (iv.unseen_s <= kMaxRateHold_s) {
+      iv.dtheta_b_rad *= span_s / iv.dt_s;
+      iv.dvel_b_mps *= span_s / iv.dt_s;
+      iv.dt_s = span_s;
+    } else {
+      NavState& x = ins.mutable_state();
+      x.position = Earth::wgs84().displace(x.position, x.v_n_mps * iv.unseen_s);
+      x.t = Time{s.t.ns - static_cast<std::int64_t>(std::llround(iv.dt_s * 1e9))};
+    }
+  }
+  return iv;
+}
+
+bool all_finite(const NavState& x) {
+  return finite(x.v_n_mps) && x.q_n_b.coeffs().allFinite() && std::isfinite(x.position.lat_rad) &&
+         std::isfinite(x.position.lon_rad) && std::isfinite(x.position.h_m);
+}
+
+// Lever-arm terms need the rate at the end of the interval t, not its average (the rate at
+// t - dt/2). Linear extrapolation from two averages leaves -dt^2/3 w'': for wave motion
+// w'' = -Omega^2 w, a gain error of (Omega dt)^2 / 3 on w x l (1.3e-3 at Omega = 6 rad/s, 100
+// Hz) that a steep short sea turns into a scale-factor error (4e-4 at Hs 1 m, Tp 3 s). The
+// quadratic whose averages over the last three intervals match them gives
+//   w(t) = (11 a0 - 7 a1 + 2 a2) / 6 + O(dt^3 w''')   (a0 newest; equal intervals assumed).
+// `held`: how many of the older averages a1, a2 there are.
+Vec3 end_of_interval_rate(const Vec3& a0, const Vec3& a1, const Vec3& a2, int held) {
+  if (held >= 2) return (11.0 * a0 - 7.0 * a1 + 2.0 * a2) / 6.0;
+  if (held == 1) return a0 + 0.5 * (a0 - a1);
+  return a0;
+}
+
+// The rates of change only enter Jacobians (the time-offset column, move_to): low-pass them
+// (first order, 50 ms) so that sensor noise differenced over one 10 ms step (VRW ~3e-3 m/s^2
+// for a FOG IMU) does not pose as information about the time offset.
+void low_pass_rates_of_change(Nominal& x, const Vec3& w_dot_b_radps2, const Vec3& v_before_n_mps,
+                              const Vec3& v_after_n_mps, double dt) {
+  const double lp = std::min(1.0, dt / kRateLowPass_s);
+  x.angular_accel_b_radps2 += lp * (w_dot_b_radps2 - x.angular_accel_b_radps2);
+  x.accel_n_mps2 += lp * ((v_after_n_mps - v_before_n_mps) / dt - x.accel_n_mps2);
+}
+
+/// exp(-dt / tau) of each Gauss-Markov state (gyro, accel, GNSS bias, DVL bias, sound speed,
+/// current); 1 where tau is 0 (a random constant).
+std::array<double, 6> decay_factors(const ErrorModelTaus& taus, double dt) {
+  auto factor = [dt](double tau_s) { return tau_s > 0 ? std::exp(-dt / tau_s) : 1.0; };
+  return {factor(taus.gyro_bias_tau_s), factor(taus.accel_bias_tau_s),      factor(taus.gnss_bias_tau_s),
+          factor(taus.dvl_bias_tau_s),  factor(taus.dvl_sound_speed_tau_s), factor(taus.current_tau_s)};
+}
+
+/// The estimated Gauss-Markov states decay toward zero between updates.
+void decay_gauss_markov(Nominal& x, const std::array<double, 6>& f, const ErrorModelTaus& taus, bool gnss_bias_estimated) {
+  if (taus.gyro_bias_tau_s > 0) x.gyro_bias_radps *= f[0];
+  if (taus.accel_bias_tau_s > 0) x.accel_bias_mps2 *= f[1];
+  if (gnss_bias_estimated && taus.gnss_bias_tau_s > 0) x.gnss_bias_ned_m *= f[2];
+  if (taus.dvl_bias_tau_s > 0) x.dvl_bias_d_mps *= f[3];
+  if (taus.dvl_sound_speed_tau_s > 0) x.dvl_sound_speed_scale *= f[4];
+  if (taus.current_tau_s > 0) x.water_current_n_mps *= f[5];
+}
+
+/// The motion not seen during an IMU outage of unseen_s (a constant acceleration and rate of
+/// these sigmas), added to the position, velocity and attitude variances.
+void grow_by_unseen_motion(StateMat& P, double unseen_s, double accel_sigma_mps2, double rate_sigma_radps) {
+  const double a = accel_sigma_mps2, w = rate_sigma_radps;
+  P.diagonal().segment<3>(kPos).array() += std::pow(0.5 * a * unseen_s * unseen_s, 2);
+  P.diagonal().segment<3>(kVel).array() += std::pow(a * unseen_s, 2);
+  P.diagonal().segment<3>(kAtt).array() += std::pow(w * unseen_s, 2);
+}
+}  // namespace
+
 StepStatus EskfCore::propagate(const ImuSample& s) {
   if (check_imu_sample(s) != ImuSampleFault::None) return StepStatus::RejectedInvalid;
   if (initialised_ && s.t <= current_.nav.t) return StepStatus::RejectedTimeOrder;
   projected_valid_ = false;
 
-  // Samples lost before this one: the time since the previous sample is longer than the
-  // interval its increments span. A short gap is held at this sample's rate (a lost frame
-  // or two in a turn loses no heading); a long one is coasted at constant velocity and
-  // attitude, since holding a wave's instantaneous roll rate for seconds does more harm than
-  // good. Either way the covariance grows by the motion not seen (NavigatorConfig).
-  double dt = s.dt_s;
-  Vec3 dtheta = s.dtheta_b_rad, dvel = s.dvel_b_mps;
-  double unseen_s = 0.0;
-  if (initialised_) {
-    const double span_s = seconds_between(current_.nav.t, s.t);
-    if (span_s > kImuGapFactor * dt) {
-      unseen_s = span_s - dt;
-      if (unseen_s <= kMaxRateHold_s) {
-        dtheta *= span_s / dt;
-        dvel *= span_s / dt;
-        dt = span_s;
-      } else {
-        NavState& x = ins_.mutable_state();
-        x.position = Earth::wgs84().displace(x.position, x.v_n_mps * unseen_s);
-        x.t = Time{s.t.ns - static_cast<std::int64_t>(std::llround(dt * 1e9))};
-      }
-    }
-  }
+  const ImuInterval iv = bridge_lost_samples(s, initialised_, current_.nav.t, ins_);
+  const double dt = iv.dt_s;
   const NavState before = ins_.state();
   Increments inc;
   inc.dt_s = dt;
-  inc.dtheta_b_rad = dtheta - current_.gyro_bias_radps * dt;
-  inc.dvel_b_mps = dvel - current_.accel_bias_mps2 * dt;
+  inc.dtheta_b_rad = iv.dtheta_b_rad - current_.gyro_bias_radps * dt;
+  inc.dvel_b_mps = iv.dvel_b_mps - current_.accel_bias_mps2 * dt;
   ins_.step(s.t, inc);
   const NavState& after = ins_.state();
-  if (!finite(after.v_n_mps) || !after.q_n_b.coeffs().allFinite() || !std::isfinite(after.position.lat_rad) ||
-      !std::isfinite(after.position.lon_rad) || !std::isfinite(after.position.h_m)) {
+  if (!all_finite(after)) {
     ins_.mutable_state() = before;
     return StepStatus::RejectedNumerical;
   }
   current_.nav = after;
-  // Lever-arm terms need the rate at the end of the interval t, not its average (the rate at
-  // t - dt/2). Linear extrapolation from two averages leaves -dt^2/3 w'': for wave motion
-  // w'' = -Omega^2 w, a gain error of (Omega dt)^2 / 3 on w x l (1.3e-3 at Omega = 6 rad/s, 100
-  // Hz) that a steep short sea turns into a scale-factor error (4e-4 at Hs 1 m, Tp 3 s). The
-  // quadratic whose averages over the last three intervals match them gives
-  //   w(t) = (11 a0 - 7 a1 + 2 a2) / 6 + O(dt^3 w''')   (a0 newest; equal intervals assumed).
-  const Vec3 avg_rate = dtheta / dt;
-  if (rate_samples_ >= 2) {
-    current_.gyro_raw_radps = (11.0 * avg_rate - 7.0 * prev_avg_rate_ + 2.0 * prev2_avg_rate_) / 6.0;
-  } else if (rate_samples_ == 1) {
-    current_.gyro_raw_radps = avg_rate + 0.5 * (avg_rate - prev_avg_rate_);
-  } else {
-    current_.gyro_raw_radps = avg_rate;
-  }
-  const bool have_prev = rate_samples_ >= 1;
-  // The rates of change only enter Jacobians (the time-offset column, move_to): low-pass them
-  // (first order, 50 ms) so that sensor noise differenced over one 10 ms step (VRW ~3e-3 m/s^2
-  // for a FOG IMU) does not pose as information about the time offset.
-  const double lp = std::min(1.0, dt / kRateLowPass_s);
-  const Vec3 w_dot = have_prev ? Vec3((avg_rate - prev_avg_rate_) / dt) : Vec3::Zero();
-  current_.angular_accel_b_radps2 += lp * (w_dot - current_.angular_accel_b_radps2);
-  current_.accel_n_mps2 += lp * ((after.v_n_mps - before.v_n_mps) / dt - current_.accel_n_mps2);
+
+  const Vec3 avg_rate = iv.dtheta_b_rad / dt;
+  current_.gyro_raw_radps = end_of_interval_rate(avg_rate, prev_avg_rate_, prev2_avg_rate_, rate_samples_);
+  const Vec3 w_dot = rate_samples_ >= 1 ? Vec3((avg_rate - prev_avg_rate_) / dt) : Vec3::Zero();
+  low_pass_rates_of_change(current_, w_dot, before.v_n_mps, after.v_n_mps, dt);
   prev2_avg_rate_ = prev_avg_rate_;
   prev_avg_rate_ = avg_rate;
   rate_samples_ = std::min(rate_samples_ + 1, 2);
   last_f_b_ = inc.dvel_b_mps / dt;
   last_dt_s_ = dt;
 
-  // The estimated Gauss-Markov states decay toward zero between updates. The factors depend on
-  // dt only, which is the same from one sample to the next: kept for the last dt (bit-identical).
+  // The decay factors depend on dt only, which is the same from one sample to the next: kept
+  // for the last dt (bit-identical).
   if (dt != decay_dt_s_) {
-    auto factor = [dt](double tau_s) { return tau_s > 0 ? std::exp(-dt / tau_s) : 1.0; };
-    decay_ = {factor(taus_.gyro_bias_tau_s),     factor(taus_.accel_bias_tau_s), factor(taus_.gnss_bias_tau_s),
-              factor(taus_.dvl_bias_tau_s),      factor(taus_.dvl_sound_speed_tau_s), factor(taus_.current_tau_s)};
+    decay_ = decay_factors(taus_, dt);
     decay_dt_s_ = dt;
   }
-  if (taus_.gyro_bias_tau_s > 0) current_.gyro_bias_radps *= decay_[0];
-  if (taus_.accel_bias_tau_s > 0) current_.accel_bias_mps2 *= decay_[1];
-  if (gnss_bias_estimated_ && taus_.gnss_bias_tau_s > 0) current_.gnss_bias_ned_m *= decay_[2];
-  if (taus_.dvl_bias_tau_s > 0) current_.dvl_bias_d_mps *= decay_[3];
-  if (taus_.dvl_sound_speed_tau_s > 0) current_.dvl_sound_speed_scale *= decay_[4];
-  if (taus_.current_tau_s > 0) current_.water_current_n_mps *= decay_[5];
+  decay_gauss_markov(current_, decay_, taus_, gnss_bias_estimated_);
 
   // The gravity gradient changes by ~1e-3 per 10 km: the mechanization's, taken at its gravity
   // reference (refreshed every 10 m of height, 200 m of latitude; nav/local_gravity.hpp), serves.
   const ErrorModelPoint point{after.position,        after.v_n_mps, after.q_n_b.toRotationMatrix(), ins_.specific_force_n_mps2(),
                               ins_.gravity_jacobian_ned(), &ins_.latitude_terms_now()};
   covariance_.accumulate(error_model_blocks(point, taus_), dt);
-  if (covariance_.elapsed_s() >= cfg_.covariance_interval_s || unseen_s > 0.0) flush_covariance();
-  if (unseen_s > 0.0) {
-    const double a = cfg_.imu_gap_accel_sigma_mps2, w = cfg_.imu_gap_rate_sigma_radps;
-    P_.diagonal().segment<3>(kPos).array() += std::pow(0.5 * a * unseen_s * unseen_s, 2);
-    P_.diagonal().segment<3>(kVel).array() += std::pow(a * unseen_s, 2);
-    P_.diagonal().segment<3>(kAtt).array() += std::pow(w * unseen_s, 2);
+  if (covariance_.elapsed_s() >= cfg_.covariance_interval_s || iv.unseen_s > 0.0) flush_covariance();
+  if (iv.unseen_s > 0.0) {
+    grow_by_unseen_motion(P_, iv.unseen_s, cfg_.imu_gap_accel_sigma_mps2, cfg_.imu_gap_rate_sigma_radps);
     ++imu_outages_;
   }
   push_history();

@@ -217,15 +217,22 @@ std::optional<MotionAligner::Result> MotionAligner::result() const {
   r.window_s = T;
   if (!r.C_n_b.allFinite()) return std::nullopt;
 
-  // 1-sigma. Heading: the course-to-heading allowance (sideslip, leeway, current), the course
-  // noise sigma_v / speed (no sqrt(N) credit: GNSS velocity errors are correlated over seconds),
-  // the residual of averaging the wave-induced course swing, and the gyro drift over the window
-  // (ARW sqrt(T) + bias T). Level (each axis): accelerometer bias b/g; the GNSS velocity error
-  // at both ends sqrt(2) sigma_v / (g T); VRW N_a sqrt(T) / (g T); gyro drift; and second-order
-  // terms of the heading error sigma_psi: through a horizontal velocity change |dv_h| / (g T),
-  // through the Earth-rate correction |w_in| T / 2 and through the lever-arm correction
-  // |w x l| / (g T) at each end.
+  r.sigma_attitude_rad = sigma_attitude_rad(T, g_n, w_in, w_nb_s, w_nb_e);
+  return r;
+}
+
+// 1-sigma. Heading: the course-to-heading allowance (sideslip, leeway, current), the course
+// noise sigma_v / speed (no sqrt(N) credit: GNSS velocity errors are correlated over seconds),
+// the residual of averaging the wave-induced course swing, and the gyro drift over the window
+// (ARW sqrt(T) + bias T). Level (each axis): accelerometer bias b/g; the GNSS velocity error
+// at both ends sqrt(2) sigma_v / (g T); VRW N_a sqrt(T) / (g T); gyro drift; and second-order
+// terms of the heading error sigma_psi: through a horizontal velocity change |dv_h| / (g T),
+// through the Earth-rate correction |w_in| T / 2 and through the lever-arm correction
+// |w x l| / (g T) at each end.
+Vec3 MotionAligner::sigma_attitude_rad(double T, const Vec3& g_n, const Vec3& w_in, const Vec3& w_nb_s,
+                                       const Vec3& w_nb_e) const {
   const double gmag = g_n.norm();
+  const double wn = w_in.norm();
   const double speed = sum_speed_ / epochs_;
   const double eps = std::hypot(imu_.gyro_bias_initial_sigma_radps, imu_.gyro_bias_instability_radps);
   const double ba = std::hypot(imu_.accel_bias_initial_sigma_mps2, imu_.accel_bias_instability_mps2);
@@ -241,6 +248,7 @@ std::optional<MotionAligner::Result> MotionAligner::result() const {
   const double sig_h = std::sqrt(opt_.course_to_heading_sigma_rad * opt_.course_to_heading_sigma_rad +
                                  sig_course * sig_course + sig_avg * sig_avg + gyro * gyro);
   const double dvh = (v_end_ - v_start_).head<2>().norm();
+  const Vec3& l = opt_.gnss_lever_b_m;
   const double lever = (w_nb_s.cross(l).norm() + w_nb_e.cross(l).norm()) / (gmag * T);
   const double terms[] = {ba / gmag,
                           std::sqrt(2.0) * max_sigma_ / (gmag * T),
@@ -252,8 +260,7 @@ std::optional<MotionAligner::Result> MotionAligner::result() const {
   double level2 = 0.0;
   for (double x : terms) level2 += x * x;
   const double level = std::sqrt(level2);
-  r.sigma_attitude_rad = Vec3(level, level, sig_h);
-  return r;
+  return Vec3(level, level, sig_h);
 }
 
 }  // namespace nav

@@ -95,6 +95,9 @@ class MotionAligner {
   const Snapshot* find(Time t) const;
   void open_window(const Snapshot& s, const Vec3& v_ant, double sigma);
   std::optional<Mat3> solve(const Vec3& f_bs, const Vec3& u_n, const Vec3& x_bs, const Vec3& s_n) const;
+  /// 1-sigma of the result over a window of T (north tilt, east tilt, heading); w_nb_s, w_nb_e:
+  /// the body rate with respect to n at the window's start and end.
+  Vec3 sigma_attitude_rad(double T, const Vec3& g_n, const Vec3& w_in, const Vec3& w_nb_s, const Vec3& w_nb_e) const;
 
   Geodetic position_;
   AlignmentConfig config_;

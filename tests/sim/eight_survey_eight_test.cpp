@@ -29,7 +29,7 @@ sim::Vec3 ned(const sim::TruthState& from, const sim::TruthState& to) {
 
 double wrap_rad(double a) { return std::remainder(a, 2 * kPi); }
 
-struct Fixture : ::testing::Test {
+struct EightSurveyEight : ::testing::Test {
   // Both built once: integrating the 1.9 h truth is the expensive part.
   static const sim::Truth& x2() {
     static const sim::Truth t = calm_truth("traj03x2");
@@ -44,7 +44,7 @@ struct Fixture : ::testing::Test {
   static double second_eight_start_s() { return eight().duration_s() - accel_s() + 3600.0; }
 };
 
-TEST_F(Fixture, LengthAndDuration) {
+TEST_F(EightSurveyEight, LengthAndDuration) {
   const double eight_m = eight().trajectory().length_m();
   const double start_stop_m = sim::TrajectoryOptions{}.speed_mps * accel_s() / 2;
   ASSERT_NEAR(eight_m, 2400.0, 1.0);
@@ -61,7 +61,7 @@ TEST_F(Fixture, LengthAndDuration) {
   EXPECT_NO_THROW(sim::validate(sc));
 }
 
-TEST_F(Fixture, TurnsOfBothEightsAndTheSurvey) {
+TEST_F(EightSurveyEight, TurnsOfBothEightsAndTheSurvey) {
   int turns270 = 0, turns180 = 0, other = 0;
   double turned = 0;
   for (const sim::Segment& s : x2().trajectory().segments()) {
@@ -80,7 +80,7 @@ TEST_F(Fixture, TurnsOfBothEightsAndTheSurvey) {
 
 // The first eight is traj03 itself up to traj03's stop; the second has traj03's shape, from
 // wherever the survey ends, and both close on themselves.
-TEST_F(Fixture, BothEightsHaveTraj03sShape) {
+TEST_F(EightSurveyEight, BothEightsHaveTraj03sShape) {
   const double a = accel_s(), end_eight = eight().duration_s() - a;
   const double t2 = second_eight_start_s() - a;  // traj03's time t maps to t2 + t in the second
   double worst1 = 0, worst2 = 0, worst_heading = 0;
@@ -112,7 +112,7 @@ TEST_F(Fixture, BothEightsHaveTraj03sShape) {
   EXPECT_NEAR(t2 + a - end_eight, 3600.0, 1e-6);
 }
 
-TEST_F(Fixture, SurveyLinesAreParallelAndSpaced) {
+TEST_F(EightSurveyEight, SurveyLinesAreParallelAndSpaced) {
   const double s0 = eight().duration_s() - accel_s();
   std::vector<const sim::Segment*> legs;
   double t = 0, first_leg_t = -1;
@@ -145,7 +145,7 @@ TEST_F(Fixture, SurveyLinesAreParallelAndSpaced) {
 // Sampled at 0.5 s, the position moves by speed x dt, the velocity and the heading change by at
 // most what the largest acceleration and yaw rate allow: no jump anywhere, in particular where
 // the eights and the survey join.
-TEST_F(Fixture, ContinuousPositionVelocityHeading) {
+TEST_F(EightSurveyEight, ContinuousPositionVelocityHeading) {
   const double dt = 0.5;
   sim::TruthState prev = x2().at(0.0);
   double worst_step = 0, worst_dv = 0, worst_dpsi = 0;

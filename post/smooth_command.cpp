@@ -1,12 +1,15 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "post/smooth_command.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -74,24 +77,28 @@ std::optional<double> parse_utc(const std::string& text) {
   return static_cast<double>(timegm(&tm)) + frac;
 }
 
-int run_smooth(const SmoothOptions& opt) {
+namespace {
+bool make_out_dir(const std::string& dir) {
   std::error_code ec;
-  std::filesystem::create_directories(opt.out_dir, ec);
-  if (ec || !std::filesystem::is_directory(opt.out_dir)) {
-    std::fprintf(stderr, "navpost: cannot create %s: %s\n", opt.out_dir.c_str(), ec.message().c_str());
-    return 1;
+  std::filesystem::create_directories(dir, ec);
+  if (ec || !std::filesystem::is_directory(dir)) {
+    std::fprintf(stderr, "navpost: cannot create %s: %s\n", dir.c_str(), ec.message().c_str());
+    return false;
   }
-  const std::string log_path = opt.out_dir + "/.navpost-backward.log";
-  SmootherLogWriter writer(log_path, opt.node_interval_s);
-  if (!writer.ok()) {
-    std::fprintf(stderr, "navpost: %s\n", writer.error().c_str());
-    return 1;
-  }
+  return true;
+}
 
-  // Forward: navd's replay with the smoother's recorder on the filter.
+struct ForwardRun {
+  navd::ReplayFeedResult fed;
+  double wall_s = 0.0;
+  double recording_s = 0.0;  ///< from the first recorded chunk to the last
+};
+
+/// navd's replay with the smoother's recorder on the filter, the log finished; 0 or the exit status.
+int run_forward(const SmoothOptions& opt, SmootherLogWriter& writer, const std::string& log_path, ForwardRun& out) {
   const auto wall0 = Clock::now();
   std::optional<std::int64_t> t_first, t_now;
-  Progress fwd_progress(opt.progress, "forward ");
+  Progress progress(opt.progress, "forward ");
   navd::ReplayHooks hooks;
   hooks.engine_ready = [&](navd::NavEngine& engine, const navd::DaemonConfig&) { engine.set_filter_observer(&writer); };
   hooks.after_imu = [&](const navd::ImuInput& in, navd::NavEngine&) {
@@ -102,79 +109,69 @@ int run_smooth(const SmoothOptions& opt) {
     t_now = t;
   };
   hooks.progress = [&](std::uint64_t done, std::uint64_t total) {
-    fwd_progress.report(total ? static_cast<double>(done) / static_cast<double>(total) : 1.0,
-                        t_first ? static_cast<double>(*t_now - *t_first) * 1e-9 : 0.0);
+    progress.report(total ? static_cast<double>(done) / static_cast<double>(total) : 1.0,
+                    t_first ? static_cast<double>(*t_now - *t_first) * 1e-9 : 0.0);
   };
-  const navd::ReplayFeedResult fed = navd::replay_feed(opt.inputs, opt.config_path, hooks);
-  if (fed.exit_code != 0) {
+  out.fed = navd::replay_feed(opt.inputs, opt.config_path, hooks);
+  if (out.fed.exit_code != 0) {
+    std::error_code ec;
     std::filesystem::remove(log_path, ec);
-    return fed.exit_code;
+    return out.fed.exit_code;
   }
   if (!writer.finish()) {
     std::fprintf(stderr, "navpost: %s\n", writer.error().c_str());
     return 1;
   }
-  const double forward_wall_s = seconds_since(wall0);
-  const double recording_s = t_first ? static_cast<double>(*t_now - *t_first) * 1e-9 : 0.0;
-  std::vector<std::string> damage;
-  for (const navd::record::LogDamage& d : fed.damage) {
-    damage.push_back(navd::record::describe(d));
-    std::fprintf(stderr, "navpost: damaged recording, smoothed up to the damage: %s\n", damage.back().c_str());
-  }
-  if (writer.nodes() < 2) {
-    std::fprintf(stderr, "navpost: the filter never navigated in %s (%llu IMU samples): nothing to smooth\n",
-                 opt.inputs.front().c_str(), static_cast<unsigned long long>(fed.imu_samples));
-    std::filesystem::remove(log_path, ec);
-    return 1;
-  }
+  out.wall_s = seconds_since(wall0);
+  out.recording_s = t_first ? static_cast<double>(*t_now - *t_first) * 1e-9 : 0.0;
+  return 0;
+}
 
-  // Backward.
+std::vector<std::string> report_damage(const std::vector<navd::record::LogDamage>& damage) {
+  std::vector<std::string> lines;
+  for (const navd::record::LogDamage& d : damage) {
+    lines.push_back(navd::record::describe(d));
+    std::fprintf(stderr, "navpost: damaged recording, smoothed up to the damage: %s\n", lines.back().c_str());
+  }
+  return lines;
+}
+
+/// The backward pass over the log, its progress scaled to the recording's length.
+BackwardResult run_backward(const SmoothOptions& opt, const std::string& log_path, double recording_s, double& wall_s) {
   const auto wall1 = Clock::now();
-  Progress bwd_progress(opt.progress, "backward");
+  Progress progress(opt.progress, "backward");
   BackwardResult back = smooth_backward(log_path, {}, [&](std::uint64_t done, std::uint64_t total) {
     const double f = total ? static_cast<double>(done) / static_cast<double>(total) : 1.0;
-    bwd_progress.report(f, f * recording_s);
+    progress.report(f, f * recording_s);
   });
-  const double backward_wall_s = seconds_since(wall1);
-  const std::uint64_t log_bytes = writer.bytes_written();
-  std::filesystem::remove(log_path, ec);
-  if (!back.error.empty()) {
-    std::fprintf(stderr, "navpost: backward pass: %s\n", back.error.c_str());
-    return 1;
-  }
-  std::vector<SmoothedNode> nodes;
-  for (const SmoothedNode& n : back.nodes)
-    if (in_window(n, opt)) nodes.push_back(n);
-  if (nodes.empty()) {
-    std::fprintf(stderr, "navpost: no smoothed sample inside --from/--to (UTC known: %s)\n",
-                 back.nodes.back().fwd.utc_unix_ns == kUnknownUtc ? "no" : "yes");
-    return 1;
-  }
+  wall_s = seconds_since(wall1);
+  return back;
+}
 
-  // The smoothed calibration where it is best known; the forward one at the end of the filter.
+std::vector<SmoothedNode> nodes_in_window(const std::vector<SmoothedNode>& all, const SmoothOptions& opt) {
+  std::vector<SmoothedNode> nodes;
+  for (const SmoothedNode& n : all)
+    if (in_window(n, opt)) nodes.push_back(n);
+  return nodes;
+}
+
+/// The smoothed calibration where it is best known (the first of equal sigmas).
+const SmoothedNode& best_calibrated(const std::vector<SmoothedNode>& nodes) {
   const SmoothedNode* best = &nodes.front();
   for (const SmoothedNode& n : nodes)
     if (n.sigma(nav::sx::kDvlScale) < best->sigma(nav::sx::kDvlScale)) best = &n;
-  ReportFacts facts;
-  facts.inputs = opt.inputs;
-  facts.damage = damage;
-  facts.recording_s = recording_s;
-  facts.forward_wall_s = forward_wall_s;
-  facts.backward_wall_s = backward_wall_s;
-  facts.log_bytes = log_bytes;
-  facts.nodes = nodes.size();
-  facts.smoothed = smoothed_calibration(*best);
-  facts.forward = forward_calibration(back.nodes.back());
-  facts.calibration_note = fmt::format("Smoothed calibration taken at t = {:.1f} s, where its sigma is smallest.",
-                                       static_cast<double>(best->fwd.t_ns) * 1e-9);
-  const std::string dir = opt.out_dir;
+  return *best;
+}
+
+/// trajectory.csv/.geojson/.kml, calibration.toml, the plots and report.md; false after an error.
+bool write_outputs(const std::string& dir, const std::vector<SmoothedNode>& nodes, const ReportFacts& facts) {
   for (const std::string& err :
        {write_trajectory_csv(dir + "/trajectory.csv", nodes), write_trajectory_geojson(dir + "/trajectory.geojson", nodes),
         write_trajectory_kml(dir + "/trajectory.kml", nodes),
         write_calibration_toml(dir + "/calibration.toml", facts.smoothed, facts.forward, facts.calibration_note)}) {
     if (!err.empty()) {
       std::fprintf(stderr, "navpost: %s\n", err.c_str());
-      return 1;
+      return false;
     }
   }
   std::string plot_note;
@@ -182,8 +179,12 @@ int run_smooth(const SmoothOptions& opt) {
   if (!plotted) std::fprintf(stderr, "navpost: %s\n", plot_note.c_str());
   if (const std::string err = write_report(dir, nodes, facts, plot_note, plotted); !err.empty()) {
     std::fprintf(stderr, "navpost: %s\n", err.c_str());
-    return 1;
+    return false;
   }
+  return true;
+}
+
+void print_summary(const std::string& dir, const std::vector<SmoothedNode>& nodes, const ReportFacts& facts) {
   double fwd_h = 0, sm_h = 0;
   for (const SmoothedNode& n : nodes) {
     fwd_h = std::max(fwd_h, std::hypot(n.sigma_fwd(0), n.sigma_fwd(1)));
@@ -191,9 +192,63 @@ int run_smooth(const SmoothOptions& opt) {
   }
   std::printf("navpost smooth: %.0f s recorded, %zu rows, max horizontal sigma %.2f m smoothed (forward %.2f m), "
               "k %.6f +- %.6f, %.0fx real time, %.1f MB backward log%s -> %s\n",
-              recording_s, nodes.size(), sm_h, fwd_h, facts.smoothed.scale_factor, facts.smoothed.sigma_scale_factor,
-              recording_s / std::max(1e-9, forward_wall_s + backward_wall_s), static_cast<double>(log_bytes) / 1e6,
-              damage.empty() ? "" : ", DAMAGED (see report.md)", dir.c_str());
+              facts.recording_s, nodes.size(), sm_h, fwd_h, facts.smoothed.scale_factor, facts.smoothed.sigma_scale_factor,
+              facts.recording_s / std::max(1e-9, facts.forward_wall_s + facts.backward_wall_s),
+              static_cast<double>(facts.log_bytes) / 1e6, facts.damage.empty() ? "" : ", DAMAGED (see report.md)",
+              dir.c_str());
+}
+}  // namespace
+
+int run_smooth(const SmoothOptions& opt) {
+  if (!make_out_dir(opt.out_dir)) return 1;
+  const std::string log_path = opt.out_dir + "/.navpost-backward.log";
+  SmootherLogWriter writer(log_path, opt.node_interval_s);
+  if (!writer.ok()) {
+    std::fprintf(stderr, "navpost: %s\n", writer.error().c_str());
+    return 1;
+  }
+  ForwardRun fwd;
+  if (const int code = run_forward(opt, writer, log_path, fwd); code != 0) return code;
+  std::vector<std::string> damage = report_damage(fwd.fed.damage);
+  std::error_code ec;
+  if (writer.nodes() < 2) {
+    std::fprintf(stderr, "navpost: the filter never navigated in %s (%llu IMU samples): nothing to smooth\n",
+                 opt.inputs.front().c_str(), static_cast<unsigned long long>(fwd.fed.imu_samples));
+    std::filesystem::remove(log_path, ec);
+    return 1;
+  }
+
+  double backward_wall_s = 0.0;
+  const BackwardResult back = run_backward(opt, log_path, fwd.recording_s, backward_wall_s);
+  const std::uint64_t log_bytes = writer.bytes_written();
+  std::filesystem::remove(log_path, ec);
+  if (!back.error.empty()) {
+    std::fprintf(stderr, "navpost: backward pass: %s\n", back.error.c_str());
+    return 1;
+  }
+  const std::vector<SmoothedNode> nodes = nodes_in_window(back.nodes, opt);
+  if (nodes.empty()) {
+    std::fprintf(stderr, "navpost: no smoothed sample inside --from/--to (UTC known: %s)\n",
+                 back.nodes.back().fwd.utc_unix_ns == kUnknownUtc ? "no" : "yes");
+    return 1;
+  }
+
+  // The smoothed calibration where it is best known; the forward one at the end of the filter.
+  const SmoothedNode& best = best_calibrated(nodes);
+  ReportFacts facts;
+  facts.inputs = opt.inputs;
+  facts.damage = std::move(damage);
+  facts.recording_s = fwd.recording_s;
+  facts.forward_wall_s = fwd.wall_s;
+  facts.backward_wall_s = backward_wall_s;
+  facts.log_bytes = log_bytes;
+  facts.nodes = nodes.size();
+  facts.smoothed = smoothed_calibration(best);
+  facts.forward = forward_calibration(back.nodes.back());
+  facts.calibration_note = fmt::format("Smoothed calibration taken at t = {:.1f} s, where its sigma is smallest.",
+                                       static_cast<double>(best.fwd.t_ns) * 1e-9);
+  if (!write_outputs(opt.out_dir, nodes, facts)) return 1;
+  print_summary(opt.out_dir, nodes, facts);
   return 0;
 }
 

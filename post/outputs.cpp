@@ -14,12 +14,11 @@ namespace post {
 
 namespace {
 using namespace nav::sx;
-constexpr double kRad2Deg = 180.0 / M_PI;
 
 std::string utc_text(std::int64_t utc_ns) {
   return utc_ns == kUnknownUtc ? std::string() : fmt::format("{:.6f}", static_cast<double>(utc_ns) * 1e-9);
 }
-nav::Vec3 rpy_deg(const nav::Quat& q) { return nav::euler_from_dcm(q.toRotationMatrix()) * kRad2Deg; }
+nav::Vec3 rpy_deg(const nav::Quat& q) { return nav::euler_from_dcm(q.toRotationMatrix()) * nav::kRadToDeg; }
 double heading_deg(double yaw_deg) { return yaw_deg < 0 ? yaw_deg + 360.0 : yaw_deg; }
 std::string close_check(std::ofstream& f, const std::string& path) {
   f.close();
@@ -31,8 +30,8 @@ CalibrationOut smoothed_calibration(const SmoothedNode& n) {
   const WholeState w = apply_error(n.fwd, n.dx);
   CalibrationOut c;
   for (int i = 0; i < 3; ++i) {
-    c.misalignment_deg[i] = w.misalignment_rad(i) * kRad2Deg;
-    c.sigma_misalignment_deg[i] = n.sigma(kDvlMis + i) * kRad2Deg;
+    c.misalignment_deg[i] = w.misalignment_rad(i) * nav::kRadToDeg;
+    c.sigma_misalignment_deg[i] = n.sigma(kDvlMis + i) * nav::kRadToDeg;
   }
   c.scale_factor = w.scale_factor;
   c.sigma_scale_factor = n.sigma(kDvlScale);
@@ -42,8 +41,8 @@ CalibrationOut smoothed_calibration(const SmoothedNode& n) {
 CalibrationOut forward_calibration(const SmoothedNode& n) {
   CalibrationOut c;
   for (int i = 0; i < 3; ++i) {
-    c.misalignment_deg[i] = n.fwd.misalignment_rad(i) * kRad2Deg;
-    c.sigma_misalignment_deg[i] = n.sigma_fwd(kDvlMis + i) * kRad2Deg;
+    c.misalignment_deg[i] = n.fwd.misalignment_rad(i) * nav::kRadToDeg;
+    c.sigma_misalignment_deg[i] = n.sigma_fwd(kDvlMis + i) * nav::kRadToDeg;
   }
   c.scale_factor = n.fwd.scale_factor;
   c.sigma_scale_factor = n.sigma_fwd(kDvlScale);
@@ -73,22 +72,22 @@ std::string write_trajectory_csv(const std::string& path, const std::vector<Smoo
     const StateVec& s = n.sigma;
     const StateVec& sf = n.sigma_fwd;
     f << fmt::format("{},{:.6f},{:.9f},{:.9f},{:.4f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{:.6f},", utc_text(n.fwd.utc_unix_ns),
-                     static_cast<double>(n.fwd.t_ns) * 1e-9, w.position.lat_rad * kRad2Deg, w.position.lon_rad * kRad2Deg,
+                     static_cast<double>(n.fwd.t_ns) * 1e-9, w.position.lat_rad * nav::kRadToDeg, w.position.lon_rad * nav::kRadToDeg,
                      w.position.h_m, w.v_n_mps(0), w.v_n_mps(1), w.v_n_mps(2), a(0), a(1), heading_deg(a(2)))
       << fmt::format("{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f},{:.7f},{:.7f},{:.7f},", s(kPos), s(kPos + 1), s(kPos + 2),
-                     s(kVel), s(kVel + 1), s(kVel + 2), s(kAtt) * kRad2Deg, s(kAtt + 1) * kRad2Deg, s(kAtt + 2) * kRad2Deg)
-      << fmt::format("{:.9f},{:.9f},{:.4f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{:.6f},", n.fwd.position.lat_rad * kRad2Deg,
-                     n.fwd.position.lon_rad * kRad2Deg, n.fwd.position.h_m, n.fwd.v_n_mps(0), n.fwd.v_n_mps(1),
+                     s(kVel), s(kVel + 1), s(kVel + 2), s(kAtt) * nav::kRadToDeg, s(kAtt + 1) * nav::kRadToDeg, s(kAtt + 2) * nav::kRadToDeg)
+      << fmt::format("{:.9f},{:.9f},{:.4f},{:.4f},{:.4f},{:.4f},{:.6f},{:.6f},{:.6f},", n.fwd.position.lat_rad * nav::kRadToDeg,
+                     n.fwd.position.lon_rad * nav::kRadToDeg, n.fwd.position.h_m, n.fwd.v_n_mps(0), n.fwd.v_n_mps(1),
                      n.fwd.v_n_mps(2), af(0), af(1), heading_deg(af(2)))
       << fmt::format("{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f},{:.7f},{:.7f},{:.7f},", sf(kPos), sf(kPos + 1), sf(kPos + 2),
-                     sf(kVel), sf(kVel + 1), sf(kVel + 2), sf(kAtt) * kRad2Deg, sf(kAtt + 1) * kRad2Deg,
-                     sf(kAtt + 2) * kRad2Deg)
-      << fmt::format("{:.5f},{:.5f},{:.5f},{:.7f},{:.5f},{:.5f},{:.5f},{:.7f},", w.misalignment_rad(0) * kRad2Deg,
-                     w.misalignment_rad(1) * kRad2Deg, w.misalignment_rad(2) * kRad2Deg, w.scale_factor,
-                     s(kDvlMis) * kRad2Deg, s(kDvlMis + 1) * kRad2Deg, s(kDvlMis + 2) * kRad2Deg, s(kDvlScale))
-      << fmt::format("{:.5f},{:.5f},{:.5f},{:.7f},{:.5f},{:.5f},{:.5f},{:.7f}\n", n.fwd.misalignment_rad(0) * kRad2Deg,
-                     n.fwd.misalignment_rad(1) * kRad2Deg, n.fwd.misalignment_rad(2) * kRad2Deg, n.fwd.scale_factor,
-                     sf(kDvlMis) * kRad2Deg, sf(kDvlMis + 1) * kRad2Deg, sf(kDvlMis + 2) * kRad2Deg, sf(kDvlScale));
+                     sf(kVel), sf(kVel + 1), sf(kVel + 2), sf(kAtt) * nav::kRadToDeg, sf(kAtt + 1) * nav::kRadToDeg,
+                     sf(kAtt + 2) * nav::kRadToDeg)
+      << fmt::format("{:.5f},{:.5f},{:.5f},{:.7f},{:.5f},{:.5f},{:.5f},{:.7f},", w.misalignment_rad(0) * nav::kRadToDeg,
+                     w.misalignment_rad(1) * nav::kRadToDeg, w.misalignment_rad(2) * nav::kRadToDeg, w.scale_factor,
+                     s(kDvlMis) * nav::kRadToDeg, s(kDvlMis + 1) * nav::kRadToDeg, s(kDvlMis + 2) * nav::kRadToDeg, s(kDvlScale))
+      << fmt::format("{:.5f},{:.5f},{:.5f},{:.7f},{:.5f},{:.5f},{:.5f},{:.7f}\n", n.fwd.misalignment_rad(0) * nav::kRadToDeg,
+                     n.fwd.misalignment_rad(1) * nav::kRadToDeg, n.fwd.misalignment_rad(2) * nav::kRadToDeg, n.fwd.scale_factor,
+                     sf(kDvlMis) * nav::kRadToDeg, sf(kDvlMis + 1) * nav::kRadToDeg, sf(kDvlMis + 2) * nav::kRadToDeg, sf(kDvlScale));
   }
   return close_check(f, path);
 }
@@ -100,7 +99,7 @@ std::string write_trajectory_geojson(const std::string& path, const std::vector<
   nlohmann::json features = nlohmann::json::array();
   for (const SmoothedNode& n : nodes) {
     const WholeState w = apply_error(n.fwd, n.dx);
-    line.push_back({w.position.lon_rad * kRad2Deg, w.position.lat_rad * kRad2Deg, w.position.h_m});
+    line.push_back({w.position.lon_rad * nav::kRadToDeg, w.position.lat_rad * nav::kRadToDeg, w.position.h_m});
   }
   features.push_back({{"type", "Feature"},
                       {"geometry", {{"type", "LineString"}, {"coordinates", line}}},
@@ -133,7 +132,7 @@ std::string write_trajectory_kml(const std::string& path, const std::vector<Smoo
        "<altitudeMode>absolute</altitudeMode>\n<coordinates>\n";
   for (const SmoothedNode& n : nodes) {
     const WholeState w = apply_error(n.fwd, n.dx);
-    f << fmt::format("{:.9f},{:.9f},{:.3f}\n", w.position.lon_rad * kRad2Deg, w.position.lat_rad * kRad2Deg, w.position.h_m);
+    f << fmt::format("{:.9f},{:.9f},{:.3f}\n", w.position.lon_rad * nav::kRadToDeg, w.position.lat_rad * nav::kRadToDeg, w.position.h_m);
   }
   f << "</coordinates>\n</LineString>\n</Placemark>\n</Document>\n</kml>\n";
   return close_check(f, path);

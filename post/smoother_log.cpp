@@ -6,6 +6,8 @@
 #include <cerrno>
 #include <cstring>
 
+#include "drivers/common/errno_text.hpp"
+
 namespace post {
 
 namespace {
@@ -29,7 +31,6 @@ std::int64_t double_to_bits(double d) {
   std::memcpy(&v, &d, sizeof v);
   return v;
 }
-std::string errno_text() { return std::generic_category().message(errno); }
 }  // namespace
 
 std::size_t propagation_doubles() { return kDense * kC + kBias + kU; }
@@ -45,7 +46,7 @@ SmootherLogWriter::SmootherLogWriter(const std::string& path, double node_interv
   scratch_.resize(std::max({propagation_doubles(), update_doubles(3), map_doubles(), node_doubles()}));
   file_ = std::fopen(path.c_str(), "wb");
   if (!file_) {
-    error_ = path + ": " + errno_text();
+    error_ = path + ": " + drivers::errno_text(errno);
     return;
   }
   std::setvbuf(file_, nullptr, _IOFBF, 1u << 20);
@@ -72,7 +73,7 @@ void SmootherLogWriter::write_record(RecordKind kind, int dof, std::size_t n) {
   const std::uint32_t total = static_cast<std::uint32_t>(kRecordOverhead + 8 * n);
   if (std::fwrite(head, 1, 8, file_) != 8 || std::fwrite(scratch_.data(), 8, n, file_) != n ||
       std::fwrite(&total, 4, 1, file_) != 1)
-    error_ = path_ + ": " + errno_text();
+    error_ = path_ + ": " + drivers::errno_text(errno);
   bytes_ += total;
 }
 
@@ -182,7 +183,7 @@ void SmootherLogWriter::on_rollback(std::size_t slot) {
   // reads from the end, so nothing after it may stay) and write on from there.
   if (std::fflush(file_) != 0 || ::ftruncate(::fileno(file_), static_cast<off_t>(m.bytes)) != 0 ||
       std::fseek(file_, static_cast<long>(m.bytes), SEEK_SET) != 0) {
-    error_ = path_ + ": " + errno_text();
+    error_ = path_ + ": " + drivers::errno_text(errno);
     return;
   }
   bytes_ = m.bytes;
@@ -204,7 +205,7 @@ bool SmootherLogWriter::finish() {
   if (!file_) return false;
   flush_propagation();
   if (have_last_) write_node(last_x_, last_P_);
-  if (std::fclose(file_) != 0 && error_.empty()) error_ = path_ + ": " + errno_text();
+  if (std::fclose(file_) != 0 && error_.empty()) error_ = path_ + ": " + drivers::errno_text(errno);
   file_ = nullptr;
   return error_.empty();
 }
@@ -233,7 +234,7 @@ void decode_propagation(const double* d, StateMat& phi) {
 SmootherLogReader::SmootherLogReader(const std::string& path) {
   file_ = std::fopen(path.c_str(), "rb");
   if (!file_) {
-    error_ = path + ": " + errno_text();
+    error_ = path + ": " + drivers::errno_text(errno);
     return;
   }
   char magic[8];

@@ -13,6 +13,8 @@ add_library(sim_emulate STATIC
   truth_files.cpp
   control_command.cpp
   control_fifo.cpp
+  sim_clock.cpp
+  fault_injector.cpp
   emulator.cpp
   emulate_command.cpp
 )

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "nav/angle_units.hpp"
 #include "sim/builtin_trajectories.hpp"
 
 namespace sim {
@@ -12,7 +13,7 @@ namespace sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
+constexpr double kDeg = nav::kDegToRad;
 constexpr double kMinClearance_m = 1.0;
 
 Segment tagged(Segment s, const char* kind) {

@@ -4,11 +4,12 @@
 #include <algorithm>
 #include <cmath>
 
+#include "nav/angle_units.hpp"
+
 namespace sim {
 
 namespace {
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
 double wrap(double a) {
   a = std::remainder(a, 2.0 * kPi);
   return a <= -kPi ? a + 2.0 * kPi : a;
@@ -32,7 +33,7 @@ Truth::Truth(Trajectory trajectory, Waves waves, const StartPoint& start)
   const std::size_t n = static_cast<std::size_t>(std::ceil(trajectory_.duration_s() / h)) + 2;
   y_.resize(n);
   dy_.resize(n);
-  y_[0] = Node{start_.lat_deg * kDeg, start_.lon_deg * kDeg, start_.heading_deg * kDeg, 0.0};
+  y_[0] = Node{start_.lat_deg * nav::kDegToRad, start_.lon_deg * nav::kDegToRad, start_.heading_deg * nav::kDegToRad, 0.0};
   auto axpy = [](const Node& a, double s, const Node& d) {
     return Node{a.lat + s * d.lat, a.lon + s * d.lon, a.psi + s * d.psi, a.depth + s * d.depth};
   };

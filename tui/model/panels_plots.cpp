@@ -6,6 +6,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "protocol/parameters.hpp"
 #include "tui/model/figure_eight.hpp"
@@ -91,6 +92,92 @@ PanelSpec track_panel() {
           }};
 }
 
+namespace {
+
+/// One parameter's numbers now: navd's live ones, else the newest kept point's.
+struct ParamNow {
+  const protocol::CalibrationParameter* live;
+  double est, sig, thr;
+};
+
+ParamNow param_now(const Ctx& ctx, std::size_t i) {
+  const auto& pts = ctx.store->params[i];
+  const protocol::CalibrationParameter* live = find_param(ctx.s, i);
+  const double est = live ? live->estimate : (pts.empty() ? protocol::kUnknown : pts.back().estimate);
+  const double sig = live ? live->sigma : (pts.empty() ? protocol::kUnknown : pts.back().sigma);
+  const double thr = live ? live->threshold : protocol::kUnknown;
+  return {live, est, sig, thr};
+}
+
+/// The plot's title row: what it is, the live estimate, sigma, threshold and verdict.
+Line param_label(std::size_t i, const ParamNow& v, bool utf8) {
+  Line label;
+  label.add(param_symbol(i, utf8) + " " + param_title(i) + " ", Style::title);
+  label.add(param_value(i, v.est, utf8, true) + " " + sigma_sign(utf8) + " " + param_value(i, v.sig, utf8) + " thr " +
+            param_value(i, v.thr, utf8));
+  if (v.live) label.add(" " + verdict_tag(v.live->verdict) + " " + verdict_text(v.live->verdict), verdict_style(v.live->verdict));
+  return label;
+}
+
+/// The estimate with its sigma band and the threshold against time since t0 (the plot's area
+/// and position are set by the caller).
+void draw_param(Plot& plot, std::size_t i, const ParamNow& v, const std::vector<ParamPoint>& pts, double t0,
+                const std::optional<double>& resumed_t_s) {
+  // Zoomed on the current estimate: the early prior band leaves the frame, as it does in
+  // the paper's figures once the estimate has settled.
+  const double scale = i == 3 ? 100.0 : 1.0;  // k in percent on the axis
+  double half = 0.0;
+  if (std::isfinite(v.sig)) half = std::max(half, 3.0 * v.sig);
+  if (std::isfinite(v.thr)) half = std::max(half, 2.0 * v.thr);
+  if (!(half > 0)) half = i == 3 ? 1e-3 : 0.1;
+  const double centre = std::isfinite(v.est) ? v.est : 0.0;
+  plot.y_min = (centre - half) * scale;
+  plot.y_max = (centre + half) * scale;
+  const double t_end = pts.empty() ? 1.0 : std::max(1.0, pts.back().t_s - t0);
+  plot.x_min = 0.0;
+  plot.x_max = t_end;
+  plot.y_top_label = fixed(plot.y_max, 3);
+  plot.y_bottom_label = fixed(plot.y_min, 3);
+  // Told apart by pattern as well as colour: the estimate bold, its sigma edges dotted,
+  // the threshold dashed (ASCII: * : -).
+  Series lo{Series::Kind::dotted, Style::dim, ':', {}}, hi{Series::Kind::dotted, Style::dim, ':', {}};
+  Series mid{Series::Kind::bold, Style::ok, '*', {}};
+  for (const ParamPoint& q : pts) {
+    const double t = q.t_s - t0;
+    mid.points.emplace_back(t, q.estimate * scale);
+    lo.points.emplace_back(t, (q.estimate - q.sigma) * scale);
+    hi.points.emplace_back(t, (q.estimate + q.sigma) * scale);
+  }
+  Series th_lo{Series::Kind::dashes, Style::warn, '-', {}}, th_hi{Series::Kind::dashes, Style::warn, '-', {}};
+  if (std::isfinite(v.thr) && std::isfinite(v.est)) {
+    th_lo.points = {{0.0, (v.est - v.thr) * scale}, {t_end, (v.est - v.thr) * scale}};
+    th_hi.points = {{0.0, (v.est + v.thr) * scale}, {t_end, (v.est + v.thr) * scale}};
+  }
+  plot.series = {th_lo, th_hi, lo, hi, mid};
+  // Where navd restarted and resumed: the samples left of it came from its checkpoint.
+  if (resumed_t_s && *resumed_t_s - t0 >= plot.x_min && *resumed_t_s - t0 <= plot.x_max) {
+    const double x = *resumed_t_s - t0;
+    plot.series.push_back({Series::Kind::line, Style::warn, '|', {{x, plot.y_min}, {x, plot.y_max}}});
+  }
+  if (pts.empty()) plot.y_bottom_label = "no data";
+}
+
+/// The label on the panel's content row line_index, in column cell cc of cell_w columns,
+/// cut to the cell.
+void place_label(Panel& p, const Line& label, int line_index, int cc, int cell_w) {
+  if (static_cast<int>(p.lines.size()) <= line_index) p.lines.resize(static_cast<std::size_t>(line_index) + 1);
+  Line& target = p.lines[static_cast<std::size_t>(line_index)];
+  if (cc > 0) target.add(std::string(static_cast<std::size_t>(std::max(0, cc * cell_w - display_width(target.text()))), ' '));
+  int room = cell_w - 1;
+  for (const Span& s : label.spans) {
+    const std::string t = truncate(s.text, room);
+    room -= display_width(t);
+    target.add(t, s.style);
+  }
+}
+
+}  // namespace
+
 PanelSpec convergence_panel(int columns) {
   return {10, -1, 1, [columns](const Ctx& ctx, Rect r) {
             const std::optional<double>& resumed_t_s = ctx.store->resumed_t_s;
@@ -112,70 +199,15 @@ PanelSpec convergence_panel(int columns) {
             for (std::size_t i = 0; i < 4; ++i) {
               const int cr = static_cast<int>(i) / ncol, cc = static_cast<int>(i) % ncol;
               const int top = r.row + 1 + cr * cell_h, left = r.col + 1 + cc * cell_w;
-              const auto& pts = ctx.store->params[i];
-              const protocol::CalibrationParameter* live = find_param(ctx.s, i);
-              const double est = live ? live->estimate : (pts.empty() ? protocol::kUnknown : pts.back().estimate);
-              const double sig = live ? live->sigma : (pts.empty() ? protocol::kUnknown : pts.back().sigma);
-              const double thr = live ? live->threshold : protocol::kUnknown;
-              // The plot's title row: what it is, the live estimate, sigma, threshold and verdict.
-              Line label;
-              label.add(param_symbol(i, ctx.utf8) + " " + param_title(i) + " ", Style::title);
-              label.add(param_value(i, est, ctx.utf8, true) + " " + sigma_sign(ctx.utf8) + " " + param_value(i, sig, ctx.utf8) +
-                        " thr " + param_value(i, thr, ctx.utf8));
-              if (live) label.add(" " + verdict_tag(live->verdict) + " " + verdict_text(live->verdict), verdict_style(live->verdict));
+              const ParamNow v = param_now(ctx, i);
               Plot plot;
               plot.row = top + 1;
               plot.col = left;
               plot.width = cell_w - (ncol > 1 && cc == 0 ? 1 : 0);
               plot.height = cell_h - 1;
               plot.label_width = 9;
-              // Zoomed on the current estimate: the early prior band leaves the frame, as it does in
-              // the paper's figures once the estimate has settled.
-              const double scale = i == 3 ? 100.0 : 1.0;  // k in percent on the axis
-              double half = 0.0;
-              if (std::isfinite(sig)) half = std::max(half, 3.0 * sig);
-              if (std::isfinite(thr)) half = std::max(half, 2.0 * thr);
-              if (!(half > 0)) half = i == 3 ? 1e-3 : 0.1;
-              const double centre = std::isfinite(est) ? est : 0.0;
-              plot.y_min = (centre - half) * scale;
-              plot.y_max = (centre + half) * scale;
-              const double t_end = pts.empty() ? 1.0 : std::max(1.0, pts.back().t_s - t0);
-              plot.x_min = 0.0;
-              plot.x_max = t_end;
-              plot.y_top_label = fixed(plot.y_max, 3);
-              plot.y_bottom_label = fixed(plot.y_min, 3);
-              // Told apart by pattern as well as colour: the estimate bold, its sigma edges dotted,
-              // the threshold dashed (ASCII: * : -).
-              Series lo{Series::Kind::dotted, Style::dim, ':', {}}, hi{Series::Kind::dotted, Style::dim, ':', {}};
-              Series mid{Series::Kind::bold, Style::ok, '*', {}};
-              for (const ParamPoint& q : pts) {
-                const double t = q.t_s - t0;
-                mid.points.emplace_back(t, q.estimate * scale);
-                lo.points.emplace_back(t, (q.estimate - q.sigma) * scale);
-                hi.points.emplace_back(t, (q.estimate + q.sigma) * scale);
-              }
-              Series th_lo{Series::Kind::dashes, Style::warn, '-', {}}, th_hi{Series::Kind::dashes, Style::warn, '-', {}};
-              if (std::isfinite(thr) && std::isfinite(est)) {
-                th_lo.points = {{0.0, (est - thr) * scale}, {t_end, (est - thr) * scale}};
-                th_hi.points = {{0.0, (est + thr) * scale}, {t_end, (est + thr) * scale}};
-              }
-              plot.series = {th_lo, th_hi, lo, hi, mid};
-              // Where navd restarted and resumed: the samples left of it came from its checkpoint.
-              if (resumed_t_s && *resumed_t_s - t0 >= plot.x_min && *resumed_t_s - t0 <= plot.x_max) {
-                const double x = *resumed_t_s - t0;
-                plot.series.push_back({Series::Kind::line, Style::warn, '|', {{x, plot.y_min}, {x, plot.y_max}}});
-              }
-              const int line_index = top - (r.row + 1);
-              if (static_cast<int>(p.lines.size()) <= line_index) p.lines.resize(static_cast<std::size_t>(line_index) + 1);
-              Line& target = p.lines[static_cast<std::size_t>(line_index)];
-              if (cc > 0) target.add(std::string(static_cast<std::size_t>(std::max(0, cc * cell_w - display_width(target.text()))), ' '));
-              int room = cell_w - 1;
-              for (const Span& s : label.spans) {
-                const std::string t = truncate(s.text, room);
-                room -= display_width(t);
-                target.add(t, s.style);
-              }
-              if (pts.empty()) plot.y_bottom_label = "no data";
+              draw_param(plot, i, v, ctx.store->params[i], t0, resumed_t_s);
+              place_label(p, param_label(i, v, ctx.utf8), top - (r.row + 1), cc, cell_w);
               if (plot.height >= 1) p.plots.push_back(std::move(plot));
             }
             return p;

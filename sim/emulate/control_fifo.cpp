@@ -6,19 +6,20 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
 #include <stdexcept>
+
+#include "drivers/common/errno_text.hpp"
 
 namespace sim::emulate {
 
 ControlFifo::ControlFifo(std::string path) : path_(std::move(path)) {
   ::unlink(path_.c_str());
   if (::mkfifo(path_.c_str(), 0600) != 0)
-    throw std::runtime_error("navsim emulate: mkfifo " + path_ + ": " + std::strerror(errno));
+    throw std::runtime_error("navsim emulate: mkfifo " + path_ + ": " + drivers::errno_text(errno));
   read_fd_ = ::open(path_.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
   keep_fd_ = ::open(path_.c_str(), O_WRONLY | O_NONBLOCK | O_CLOEXEC);
   if (read_fd_ < 0 || keep_fd_ < 0) {
-    const std::string why = std::strerror(errno);
+    const std::string why = drivers::errno_text(errno);
     if (read_fd_ >= 0) ::close(read_fd_);
     if (keep_fd_ >= 0) ::close(keep_fd_);
     ::unlink(path_.c_str());

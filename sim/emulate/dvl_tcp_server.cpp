@@ -8,8 +8,9 @@
 
 #include <array>
 #include <cerrno>
-#include <cstring>
 #include <stdexcept>
+
+#include "drivers/common/errno_text.hpp"
 
 namespace sim::emulate {
 
@@ -23,7 +24,7 @@ DvlTcpServer::~DvlTcpServer() { stop(); }
 
 std::string DvlTcpServer::listen_on(std::uint16_t port) {
   listen_fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
-  if (listen_fd_ < 0) return std::strerror(errno);
+  if (listen_fd_ < 0) return drivers::errno_text(errno);
   // SO_REUSEADDR: the connections closed by stop() sit in TIME_WAIT on this port.
   const int one = 1;
   ::setsockopt(listen_fd_, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
@@ -32,7 +33,7 @@ std::string DvlTcpServer::listen_on(std::uint16_t port) {
   a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   a.sin_port = htons(port);
   if (::bind(listen_fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 || ::listen(listen_fd_, 8) != 0) {
-    const std::string why = std::strerror(errno);
+    const std::string why = drivers::errno_text(errno);
     ::close(listen_fd_);
     listen_fd_ = -1;
     return why;

@@ -7,8 +7,9 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
 #include <stdexcept>
+
+#include "drivers/common/errno_text.hpp"
 
 namespace sim::emulate {
 
@@ -28,12 +29,12 @@ std::string pps_datagram(std::uint64_t sequence, std::int64_t utc_unix_s) {
 
 std::uint16_t free_port(bool udp) {
   const int fd = ::socket(AF_INET, (udp ? SOCK_DGRAM : SOCK_STREAM) | SOCK_CLOEXEC, 0);
-  if (fd < 0) throw std::runtime_error(std::string("navsim emulate: socket: ") + std::strerror(errno));
+  if (fd < 0) throw std::runtime_error(std::string("navsim emulate: socket: ") + drivers::errno_text(errno));
   sockaddr_in a = loopback(0);
   socklen_t len = sizeof a;
   if (::bind(fd, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0 ||
       ::getsockname(fd, reinterpret_cast<sockaddr*>(&a), &len) != 0) {
-    const std::string why = std::strerror(errno);
+    const std::string why = drivers::errno_text(errno);
     ::close(fd);
     throw std::runtime_error("navsim emulate: no free port: " + why);
   }

@@ -10,9 +10,10 @@
 
 #include <array>
 #include <cerrno>
-#include <cstring>
 #include <ctime>
 #include <stdexcept>
+
+#include "drivers/common/errno_text.hpp"
 
 namespace sim::emulate {
 
@@ -24,7 +25,7 @@ std::int64_t mono_ns() {
 }
 
 std::runtime_error sys_error(const std::string& what) {
-  return std::runtime_error("navsim emulate: " + what + ": " + std::strerror(errno));
+  return std::runtime_error("navsim emulate: " + what + ": " + drivers::errno_text(errno));
 }
 }  // namespace
 

@@ -7,15 +7,16 @@
 #include <unistd.h>
 
 #include <cerrno>
-#include <cstring>
 #include <stdexcept>
 #include <string>
+
+#include "drivers/common/errno_text.hpp"
 
 namespace sim::emulate {
 
 UdpSender::UdpSender(std::uint16_t port, const char* what) : port_(port) {
   fd_ = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
-  if (fd_ < 0) throw std::runtime_error(std::string("navsim emulate: ") + what + " socket: " + std::strerror(errno));
+  if (fd_ < 0) throw std::runtime_error(std::string("navsim emulate: ") + what + " socket: " + drivers::errno_text(errno));
 }
 
 UdpSender::~UdpSender() {

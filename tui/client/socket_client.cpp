@@ -10,6 +10,8 @@
 #include <cstring>
 #include <utility>
 
+#include "drivers/common/errno_text.hpp"
+
 namespace navd::tui {
 
 SocketClient::SocketClient(std::string socket_path) : path_(std::move(socket_path)) {
@@ -50,12 +52,12 @@ void SocketClient::try_connect(Clock::time_point now) {
   std::memcpy(addr.sun_path, path_.c_str(), path_.size() + 1);
   fd_ = ::socket(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
   if (fd_ < 0) {
-    drop(std::string("socket: ") + std::strerror(errno), now);
+    drop(std::string("socket: ") + drivers::errno_text(errno), now);
     return;
   }
   // A Unix stream connect completes at once or fails (EAGAIN: backlog full; retried later).
   if (::connect(fd_, reinterpret_cast<const sockaddr*>(&addr), sizeof(addr)) != 0) {
-    drop(std::string("cannot connect: ") + std::strerror(errno), now);
+    drop(std::string("cannot connect: ") + drivers::errno_text(errno), now);
     return;
   }
   ever_connected_ = true;
@@ -94,7 +96,7 @@ void SocketClient::flush(Clock::time_point now) {
     }
     if (n < 0 && errno == EINTR) continue;
     if (n < 0 && (errno == EAGAIN || errno == EWOULDBLOCK)) return;
-    drop(std::string("send: ") + std::strerror(errno), now);
+    drop(std::string("send: ") + drivers::errno_text(errno), now);
     return;
   }
 }
@@ -121,7 +123,7 @@ void SocketClient::read_some(Clock::time_point now) {
     }
     if (errno == EINTR) continue;
     if (errno == EAGAIN || errno == EWOULDBLOCK) return;
-    drop(std::string("recv: ") + std::strerror(errno), now);
+    drop(std::string("recv: ") + drivers::errno_text(errno), now);
     return;
   }
 }

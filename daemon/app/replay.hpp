@@ -12,6 +12,7 @@
 #include "daemon/config/options.hpp"
 #include "daemon/core/nav_input.hpp"
 #include "daemon/record/log_reader.hpp"
+#include "nav/navigator_state.hpp"
 
 namespace navd {
 
@@ -33,6 +34,9 @@ struct ReplayHooks {
   std::function<void(NavEngine&, const DaemonConfig&)> engine_ready;  ///< built, before the first record
   std::function<void(const ImuInput&, NavEngine&)> after_imu;       ///< after each IMU step
   std::function<void(std::int64_t t_mono_ns)> before_record;        ///< pacing
+  /// Before each record, with what saves the sensor channels' state at that boundary (the part
+  /// of a checkpoint the I/O thread takes at a recording's cut: EngineState::channels).
+  std::function<void(const std::function<void(nav::NavigatorState&)>& save_channels)> at_record_boundary;
   /// Every few thousand records: bytes read so far of all files' bytes.
   std::function<void(std::uint64_t done_bytes, std::uint64_t total_bytes)> progress;
   std::function<void(const NavEngine&)> finished;                   ///< after the last record

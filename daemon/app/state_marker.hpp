@@ -1,25 +1,50 @@
 // SPDX-License-Identifier: Apache-2.0
-// A checkpoint of the navigation state at the start of a recording made mid-run (navctl record
-// start, SIGHUP, a rotation to a new file): the nominal state, its sigmas and the IMU biases, so
-// that a replay of that file initializes the filter there and navigates at once instead of
-// aligning again. It is written only while the filter is navigating.
+// A checkpoint of the navigation at the start of a recording made mid-run (navctl record start,
+// SIGHUP, a rotation to a new file), so that a replay of that file (navd --replay, navpost smooth)
+// continues from it instead of aligning again.
 //
-// What it does not carry: the cross-covariances (the filter restarts from a diagonal P with the
-// configured bias sigmas), a calibration run in progress (the replay navigates with the start
-// marker's calibration), and the clock model (re-established by the recorded PPS edges and GNSS
-// time within a PPS period or two).
+// Version 2 (state_marker(solution, exact)) carries the engine's exact state (EngineState: the
+// filter's nominal state and full covariance with the propagation pending in it, the latency
+// history, the calibration manager mid-run, the secondary states, the rejection watches, the
+// engine's own) taken on the navigation thread right after an IMU step with nothing held: the
+// replay restores it and ignores the file's inputs that are already in it (nav_engine.hpp,
+// restore_state), so it continues as the whole recording's replay does, to round-off. Doubles are
+// hex floats (exact, NaN included). It also carries version 1's fields.
+//
+// Version 1 (state_marker(solution), older navd) holds the nominal state, its diagonal sigmas
+// and the IMU biases: the replay initializes the filter there (a diagonal P, the start marker's
+// calibration). A version-2 marker whose exact part does not fit this navd (another layout or
+// configuration, damage) falls back to its version-1 fields, with the reason.
+//
+// Not in either: the clock model (re-established from the recorded PPS edges and GNSS time within
+// a PPS period or two) and the parsers' partial frames at the cut.
 #pragma once
 #include <optional>
 #include <string>
 #include <string_view>
 
+#include "daemon/core/nav_engine.hpp"
 #include "nav/navigator.hpp"
 #include "nav/solution.hpp"
 
 namespace navd {
 
-/// Nothing when the solution is not navigating (there is no state worth resuming from).
+/// Version 1; nothing when the solution is not navigating (there is no state worth resuming from).
 std::optional<std::string> state_marker(const nav::Solution& s);
+/// Version 2: `s` is the solution of the state `exact` (NavEngine::save_held_state).
+std::optional<std::string> state_marker(const nav::Solution& s, const EngineState& exact);
+
+struct ParsedStateMarker {
+  int version = 1;
+  nav::InitialState initial;          ///< version 1's fields (every version has them)
+  std::optional<EngineState> exact;   ///< version 2's exact state when it reads back whole
+  std::string exact_error;            ///< why a version-2 marker's exact state was not read
+};
+
+/// Nothing when `text` is not a state marker; `error` (when given) says why a text that begins
+/// like one is not.
+std::optional<ParsedStateMarker> parse_state_marker_full(std::string_view text, std::string* error = nullptr);
+/// The version-1 fields of any version.
 std::optional<nav::InitialState> parse_state_marker(std::string_view text);
 
 }  // namespace navd

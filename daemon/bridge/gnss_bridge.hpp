@@ -68,6 +68,7 @@ class GnssAssembler {
 
   BridgeResult<Bridged<nav::GnssPosition>> on_gga(const drivers::nmea::Gga& g) const;
   void on_gst(const drivers::nmea::Gst& g) { last_gst_ = g; }
+  const std::optional<drivers::nmea::Gst>& last_gst() const { return last_gst_; }
   BridgeResult<Bridged<nav::GnssVelocity>> on_rmc(const drivers::nmea::Rmc& r) const;
   BridgeResult<Bridged<nav::GnssVelocity>> on_vtg(const drivers::nmea::Vtg& v) const;
   BridgeResult<Bridged<nav::GnssHeading>> on_hdt(const drivers::nmea::Hdt& h) const;

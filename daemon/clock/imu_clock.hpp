@@ -46,6 +46,7 @@
 
 #include "daemon/config/options.hpp"
 #include "daemon/state/health.hpp"
+#include "nav/navigator_state.hpp"
 #include "nav/time.hpp"
 
 namespace navd {
@@ -104,6 +105,9 @@ class ImuClock {
   const ImuClockStatus& status() const { return status_; }
   /// The IMU part of the time-sync health (imu_* fields).
   void fill(TimeSyncHealth& health) const;
+  /// Every field the stamps change, both ways (a recording's checkpoint, imu_clock_state.cpp);
+  /// names begin with `prefix`. A reader throws std::invalid_argument on what does not fit.
+  void visit_state(nav::StateArchive& a, const std::string& prefix);
 
  private:
   static constexpr std::size_t kWindowBlocks = 128;  // x 0.5 s blocks = 64 s window

@@ -10,10 +10,15 @@
 #include <cstdint>
 #include <optional>
 
+namespace navd {
+class UtcClock;
+}  // namespace navd
+
 namespace navd::clock_detail {
 
 class OffsetFit {
  public:
+  friend class navd::UtcClock;  // its checkpoint (utc_clock_state.cpp)
   static constexpr std::size_t kCapacity = 16;
 
   void clear() { count_ = 0; head_ = 0; fitted_ = false; }

@@ -13,6 +13,10 @@
 
 #include "daemon/config/options.hpp"
 
+namespace navd {
+class UtcClock;
+}  // namespace navd
+
 namespace navd::clock_detail {
 
 struct PpsLabel {
@@ -30,6 +34,7 @@ struct PpsLabelerCounters {
 
 class PpsLabeler {
  public:
+  friend class navd::UtcClock;  // its checkpoint (utc_clock_state.cpp)
   explicit PpsLabeler(const ClockOptions& options);
 
   /// `mono_per_utc_second_ns`: the monotonic length of one UTC second as currently estimated

@@ -31,11 +31,13 @@
 #pragma once
 #include <cstdint>
 #include <optional>
+#include <string>
 
 #include "daemon/clock/offset_fit.hpp"
 #include "daemon/clock/pps_labeler.hpp"
 #include "daemon/config/options.hpp"
 #include "daemon/state/health.hpp"
+#include "nav/navigator_state.hpp"
 
 namespace navd {
 
@@ -90,9 +92,13 @@ class UtcClock {
   UtcClockStatus status(std::int64_t now_mono_ns) const;
   /// The UTC part of the time-sync health (all but the imu_* fields).
   void fill(TimeSyncHealth& health, std::int64_t now_mono_ns) const;
+  /// Every field the edges and sentences change, both ways (a recording's checkpoint,
+  /// utc_clock_state.cpp); names begin with `prefix`. A reader throws std::invalid_argument.
+  void visit_state(nav::StateArchive& a, const std::string& prefix);
 
  private:
   const clock_detail::OffsetFit* answering() const;
+  static void visit_fit(nav::StateArchive& a, const std::string& prefix, clock_detail::OffsetFit& f);
   void add_label(const clock_detail::PpsLabel& label);
   std::optional<std::int64_t> dated(std::int64_t ns_of_day, std::int64_t near_mono_ns) const;
 

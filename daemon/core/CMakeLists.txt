@@ -4,6 +4,7 @@ add_library(navd_core STATIC
   memory_lock.cpp
   names.cpp
   nav_engine.cpp
+  engine_state.cpp
   nav_thread.cpp
   sensor_channel.cpp
   latency_trace.cpp

@@ -46,7 +46,9 @@ const char* command_name(const EngineCommandBody& b) {
   return std::visit(V{}, b);
 }
 
-NavEngine::NavEngine(const DaemonConfig& cfg, const nav::DvlCalibration& stored) : cfg_(cfg), stored_(stored) {
+NavEngine::NavEngine(const DaemonConfig& cfg, const nav::DvlCalibration& stored)
+    : cfg_(cfg), stored_(stored) {
+  held_ = std::make_unique<nav::HeldNavigatorState>(cfg_.nav);
   pending_.reserve(kMaxPending);
   replies_.reserve(16);
   // Before the first fix, the MSL altitude sent uses the GNSS receiver's configured separation.
@@ -83,8 +85,8 @@ void NavEngine::resume(const nav::InitialState& state) {
   have_imu_ = true;
 }
 
-void NavEngine::on_imu(const ImuInput& in) {
-  if (have_imu_ && in.sample.t <= last_imu_t_) return;  // the clock model never does this; be safe
+bool NavEngine::on_imu(const ImuInput& in) {
+  if (have_imu_ && in.sample.t <= last_imu_t_) return false;  // the clock model never does this; be safe
   if (in.lost_before > 0) ++imu_gaps_;
   // The core holds the motion across a short IMU outage and grows its covariance; after this
   // long without the IMU the attitude is beyond what a hold can claim: align again.
@@ -99,9 +101,11 @@ void NavEngine::on_imu(const ImuInput& in) {
   last_imu_utc_ns_ = in.utc_unix_ns;
   have_imu_ = true;
   apply_due(in.sample.t, in.t_rx);
+  return true;
 }
 
 void NavEngine::on_aiding(const AidingInput& in) {
+  if (resumed_rx_ && in.t_rx < *resumed_rx_) return;  // applied before the checkpoint
   if (pending_.size() >= kMaxPending) {
     // Drop the oldest held measurement (never a command: those are few and must be answered).
     auto it = std::find_if(pending_.begin(), pending_.end(), [](const Pending& p) { return !p.is_command; });
@@ -121,6 +125,7 @@ void NavEngine::on_aiding(const AidingInput& in) {
 }
 
 void NavEngine::on_command(const EngineCommand& cmd) {
+  if (resumed_rx_ && cmd.t_rx < *resumed_rx_) return;  // applied before the checkpoint
   Pending p;
   p.key = cmd.t_rx;
   p.t_rx = cmd.t_rx;

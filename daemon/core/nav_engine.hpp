@@ -19,6 +19,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "daemon/config/options.hpp"
@@ -29,19 +30,46 @@
 
 namespace navd {
 
+/// The engine's whole state at a checkpoint point (daemon/app/state_marker.hpp): the navigator's
+/// and the engine's own (what it knows of the latest IMU sample and fixes, its counters).
+struct EngineState {
+  nav::NavigatorState navigator;
+  nav::NavigatorState engine;
+  /// The sensor channels' (their clock models) at the recording's cut, taken by the I/O thread
+  /// (UtcClock::visit_state, names "utc.", and SensorChannel::visit_state, "channel.<index>.");
+  /// empty: not taken.
+  nav::NavigatorState channels;
+};
+
 class NavEngine {
  public:
   /// `stored` is the calibration from disk (or the uncalibrated prior when there is none).
   NavEngine(const DaemonConfig& cfg, const nav::DvlCalibration& stored);
   ~NavEngine();
 
-  void on_imu(const ImuInput& in);
+  /// False when the sample is ignored (not after the latest one: the clock model never does
+  /// that; or already in a restored checkpoint).
+  bool on_imu(const ImuInput& in);
   /// Held (bounded; the oldest is dropped and counted when full) until its time comes.
   void on_aiding(const AidingInput& in);
   void on_command(const EngineCommand& cmd);
   /// Navigates from `state` at once (a recording's checkpoint, daemon/app/state_marker.hpp)
   /// instead of aligning; IMU samples not after state.t are ignored.
   void resume(const nav::InitialState& state);
+
+  /// A checkpoint point is right after an IMU step with nothing held (every measurement and
+  /// command received before that sample applied): then copies the whole state aside without
+  /// allocating (the navigation thread, on request) and returns true; otherwise false.
+  bool hold_state();
+  /// What hold_state() copied and its solution; the caller keeps hold_state() from running meanwhile.
+  void save_held_state(EngineState& out) const;
+  const nav::Solution& held_solution() const;
+  /// The present state (a replay's harness; allocates).
+  bool save_state(EngineState& out) const;
+  /// Continue exactly from a checkpoint (same configuration): IMU samples not after its sample
+  /// and measurements and commands received before that sample's receive time are then ignored,
+  /// they are in the state. False with `error` when it does not fit: the engine is unchanged.
+  bool restore_state(const EngineState& in, std::string& error);
 
   /// Replies produced since the last call (moved out).
   std::vector<EngineReply>& replies() { return replies_; }
@@ -78,6 +106,24 @@ class NavEngine {
   void maybe_start_alignment(nav::Time t);
   void restart_navigator();
   NavMode mode() const;
+  /// The engine's own state (not the navigator's), as hold_state() keeps it.
+  struct Scalars {
+    nav::DvlCalibration stored;
+    std::array<LastUpdate, nav::kMeasurementKinds> last{};
+    std::optional<nav::Geodetic> known_position;
+    bool alignment_started = false, have_imu = false;
+    nav::Time last_imu_t, last_imu_rx;
+    std::optional<std::int64_t> last_imu_utc_ns;
+    int gnss_satellites = -1;
+    double gnss_hdop = -1.0, gnss_geoid_separation_m = 0.0;
+    std::uint64_t order = 0, pending_dropped = 0, imu_gaps = 0, imu_realignments = 0;
+  };
+  Scalars scalars() const;
+  static void visit(nav::StateArchive& a, Scalars& s);
+  std::unique_ptr<nav::HeldNavigatorState> held_;  ///< allocated once: survives a realignment
+  Scalars held_scalars_;
+  /// After restore_state: inputs received before this are in the state.
+  std::optional<nav::Time> resumed_rx_;
 
   DaemonConfig cfg_;
   nav::DvlCalibration stored_;

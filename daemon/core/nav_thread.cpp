@@ -95,6 +95,21 @@ bool NavThread::pop_reply(EngineReply& out) {
   return true;
 }
 
+bool NavThread::request_state() {
+  int idle = kIdle;
+  if (!state_request_.compare_exchange_strong(idle, kAsked, std::memory_order_acq_rel)) return false;
+  wake();
+  return true;
+}
+
+bool NavThread::take_state(EngineState& out, nav::Solution& solution) {
+  if (state_request_.load(std::memory_order_acquire) != kHeld) return false;
+  engine_.save_held_state(out);
+  solution = engine_.held_solution();
+  state_request_.store(kIdle, std::memory_order_release);
+  return true;
+}
+
 void NavThread::deliver_replies() {
   // The reply queue has a slot for each of them (push_command's rule); a reply that still finds
   // it full waits here for the next turn instead of being dropped.
@@ -138,11 +153,8 @@ void NavThread::publish(double step_max_us) {
 
 void NavThread::compose_outputs(const ImuInput& imu, LatencyStamps stamps) {
   if (outputs_.size() == 0) return;
-  engine_.fill(step_snapshot_);
-  std::optional<std::int64_t> utc;
-  if (imu.utc_unix_ns) utc = *imu.utc_unix_ns + (step_snapshot_.solution.t.ns - imu.sample.t.ns);
   bool any = false;
-  outputs_.compose(step_snapshot_, utc, imu.t_rx.ns, [&](std::size_t i, const NmeaBatch& b) {
+  compose_step(engine_, imu, step_snapshot_, outputs_, [&](std::size_t i, const NmeaBatch& b) {
     stamps.composed_ns = trace_clock_ns();
     split_into_chunks(b.text, static_cast<std::uint16_t>(i), static_cast<std::uint32_t>(b.refused), imu.t_rx.ns, stamps,
                       [&](const NmeaChunk& c) {
@@ -186,6 +198,12 @@ void NavThread::run() {
       if (us > step_max_us) step_max_us = us;
       compose_outputs(imu, stamps);
       changed = true;
+      // After the step's output: the copy (tens of microseconds) does not delay that sample.
+      if (state_request_.load(std::memory_order_acquire) == kAsked && engine_.hold_state()) {
+        state_request_.store(kHeld, std::memory_order_release);
+        const std::uint64_t one = 1;
+        if (notify_fd_ >= 0) static_cast<void>(write(notify_fd_, &one, sizeof one));
+      }
     }
     deliver_replies();
     const auto now = clock::now();

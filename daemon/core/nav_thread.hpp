@@ -23,6 +23,17 @@
 
 namespace navd {
 
+/// After an IMU step: the engine's snapshot into `snap` and the NMEA that step is due to send, on
+/// the sample's UTC. The navigation thread and the replay both call it: the same bytes give the
+/// same sentences.
+template <class Emit>
+void compose_step(const NavEngine& engine, const ImuInput& imu, NavSnapshot& snap, StepOutputs& outputs, Emit&& emit) {
+  engine.fill(snap);
+  std::optional<std::int64_t> utc;
+  if (imu.utc_unix_ns) utc = *imu.utc_unix_ns + (snap.solution.t.ns - imu.sample.t.ns);
+  outputs.compose(snap, utc, imu.t_rx.ns, emit);
+}
+
 class NavThread {
  public:
   using WarnFn = std::function<void(const std::string&)>;
@@ -64,6 +75,14 @@ class NavThread {
   /// Chunks lost because the I/O thread did not take them in time.
   std::uint64_t nmea_overflows() const { return nmea_overflows_.load(std::memory_order_relaxed); }
 
+  /// A checkpoint for a recording's state marker: the navigation thread copies the engine's state
+  /// at its next checkpoint point (NavEngine::hold_state; a copy into storage allocated once,
+  /// nothing serialized there) and notifies. False when one is already asked for or held.
+  bool request_state();
+  /// The asked-for state once held: the values and their solution (allocates, the I/O thread),
+  /// then true; false while not held yet.
+  bool take_state(EngineState& out, nav::Solution& solution);
+
   /// Readable (eventfd) whenever a snapshot or a reply was published: the I/O thread waits on it
   /// with Asio instead of polling, so an output leaves right after the step that made it.
   int notify_fd() const { return notify_fd_; }
@@ -100,6 +119,10 @@ class NavThread {
   TripleBuffer<NavSnapshot> snapshots_;
   int wake_fd_ = -1;  // eventfd: written by wake(), waited on (with a timeout) and cleared by run()
   std::atomic<bool> running_{false};
+  /// request_state()'s hand-off: kIdle -> kAsked (I/O thread) -> kHeld (navigation thread) ->
+  /// kIdle (I/O thread, after reading the copy). Each side touches the copy only in its turn.
+  enum : int { kIdle, kAsked, kHeld };
+  std::atomic<int> state_request_{kIdle};
   std::atomic<std::uint64_t> heartbeat_{0};
   std::atomic<std::uint64_t> imu_overflows_{0}, aiding_overflows_{0}, nmea_overflows_{0};
   // I/O thread only: commands pushed and not yet answered by a popped reply (at most the reply

@@ -25,6 +25,10 @@ void SensorChannel::on_chunk(const drivers::RxChunk& chunk) {
   }
 }
 
+void SensorChannel::visit_state(nav::StateArchive& a, const std::string& prefix) {
+  if (decoder_) decoder_->visit_state(a, prefix);
+}
+
 void SensorChannel::on_stream_break() {
   if (decoder_) decoder_->finish();
 }

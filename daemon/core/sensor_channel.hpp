@@ -14,6 +14,7 @@
 #include "daemon/state/health.hpp"
 #include "daemon/core/nav_input_sink.hpp"
 #include "drivers/common/rx_chunk.hpp"
+#include "nav/navigator_state.hpp"
 
 namespace navd {
 
@@ -49,6 +50,9 @@ class SensorChannel {
   SensorIndex index() const { return index_; }
   /// The IMU clock's part of the time-sync health (IMU channels only).
   void fill_time_sync(TimeSyncHealth& h) const;
+  /// The decoder's state that times later frames (the IMU clock model), both ways, for a
+  /// recording's checkpoint (daemon/app/state_marker.hpp); names begin with `prefix`.
+  void visit_state(nav::StateArchive& a, const std::string& prefix);
 
   // Called by the protocol decoders (sensor_decoders.cpp).
   void emit_imu(const ImuInput& in);

@@ -2,6 +2,7 @@
 // The protocol-specific part of a SensorChannel (implementations in sensor_decoders.cpp).
 #pragma once
 #include <memory>
+#include <string>
 
 #include "daemon/core/sensor_channel.hpp"
 #include "drivers/common/reject_counters.hpp"
@@ -15,6 +16,9 @@ class SensorChannel::Decoder {
   virtual void finish() = 0;
   virtual const drivers::RejectCounters& counters() const = 0;
   virtual void fill_time_sync(TimeSyncHealth&) const {}
+  /// The state that times the next frames (the IMU clock model) for a recording's checkpoint;
+  /// none for decoders whose frames stand alone.
+  virtual void visit_state(nav::StateArchive&, const std::string& /*prefix*/) {}
 };
 
 /// nullptr for protocols without a byte stream (PPS). `ships`: the ship_pose sensor's samples

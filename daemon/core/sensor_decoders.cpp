@@ -41,6 +41,13 @@ class KvhDecoder final : public SensorChannel::Decoder {
   }
   const drivers::RejectCounters& counters() const override { return parser_.counters(); }
   void fill_time_sync(TimeSyncHealth& h) const override { clock_.fill(h); }
+  void visit_state(nav::StateArchive& a, const std::string& prefix) override {
+    clock_.visit_state(a, prefix + "imu_clock.");
+    std::int64_t broken = broken_;
+    a.integers(prefix + "broken", &broken, 1);
+    broken_ = broken != 0;
+    skipped_at_last_ = parser_.stats().bytes_skipped;  // a restored channel's parser starts afresh
+  }
 
  private:
   void on_sample(const drivers::kvh::KvhSample& s) {
@@ -84,6 +91,24 @@ class NmeaGnssDecoder final : public SensorChannel::Decoder {
   }
   void finish() override { parser_.finish(); }
   const drivers::RejectCounters& counters() const override { return parser_.counters(); }
+  /// The epoch's GST may come after its GGA: the next GGA takes its sigmas from this one.
+  void visit_state(nav::StateArchive& a, const std::string& prefix) override {
+    drivers::nmea::Gst g = gnss_.last_gst().value_or(drivers::nmea::Gst{});
+    std::optional<double>* v[] = {&g.rms_m, &g.sigma_major_m, &g.sigma_minor_m, &g.orientation_deg,
+                                  &g.sigma_lat_m, &g.sigma_lon_m, &g.sigma_alt_m};
+    std::int64_t i[13] = {gnss_.last_gst().has_value(), g.t_rx_ns, g.talker.c[0], g.talker.c[1], g.utc.has_value(),
+                          g.utc ? g.utc->ns : 0};
+    double x[7] = {};
+    for (std::size_t k = 0; k < 7; ++k) i[6 + k] = v[k]->has_value(), x[k] = v[k]->value_or(0.0);
+    a.integers(prefix + "gst.integers", i, 13);
+    a.reals(prefix + "gst.values", x, 7);
+    if (!a.reading() || !i[0]) return;
+    g.t_rx_ns = i[1];
+    g.talker.c = {static_cast<char>(i[2]), static_cast<char>(i[3])};
+    g.utc = i[4] ? std::optional<drivers::nmea::TimeOfDay>(drivers::nmea::TimeOfDay{i[5]}) : std::nullopt;
+    for (std::size_t k = 0; k < 7; ++k) *v[k] = i[6 + k] ? std::optional<double>(x[k]) : std::nullopt;
+    gnss_.on_gst(g);
+  }
 
  private:
   SensorChannel& ch_;

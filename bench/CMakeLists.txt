@@ -25,3 +25,7 @@ target_link_libraries(bench_daemon PRIVATE navd_app sim benchmark::benchmark nav
 # It replaces the global operator new/delete to count allocations (malloc/free underneath); GCC 12
 # then sees free() on "operator new" memory and warns, although the pair is ours and matched.
 target_compile_options(bench_daemon PRIVATE -Wno-mismatched-new-delete)
+
+# The I/O thread's share of a calibration checkpoint with 4 h of the plots' history.
+add_executable(bench_checkpoint bench_checkpoint.cpp)
+target_link_libraries(bench_checkpoint PRIVATE navd_app benchmark::benchmark navd_warnings)

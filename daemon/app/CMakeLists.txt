@@ -3,6 +3,18 @@
 add_library(navd_app STATIC
   command_mapping.cpp
   daemon.cpp
+  daemon_signals.cpp
+  live_sensors.cpp
+  nmea_outputs.cpp
+  output_latency_log.cpp
+  recording_prologue.cpp
+  recording_control.cpp
+  calibration_persistence.cpp
+  command_router.cpp
+  repeating_timer.cpp
+  nav_event_wait.cpp
+  status_line.cpp
+  position_wait_warning.cpp
   replay.cpp
   start_marker.cpp
   state_marker.cpp

@@ -176,6 +176,21 @@ class ControlConnection {
     }
     return text;
   }
+  /// Everything until the peer closes (a dead navd: the kernel closed its end), or `deadline`
+  /// passes, which only a hang reaches.
+  std::string read_until_closed(std::chrono::milliseconds deadline) {
+    std::string text;
+    const auto end = std::chrono::steady_clock::now() + deadline;
+    while (fd_ >= 0 && std::chrono::steady_clock::now() < end) {
+      pollfd p{fd_, POLLIN, 0};
+      if (::poll(&p, 1, 100) <= 0) continue;
+      char buf[4096];
+      const ssize_t n = ::read(fd_, buf, sizeof buf);
+      if (n <= 0) break;
+      text.append(buf, static_cast<std::size_t>(n));
+    }
+    return text;
+  }
 
  private:
   int fd_ = -1;

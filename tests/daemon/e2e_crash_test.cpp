@@ -175,15 +175,15 @@ TEST_F(E2eCrash, KillNineWhileCalibratingAndWhileAcceptingKeepsTheOldOrTheNewCal
             received += c.read_all(10ms);
             return reply_with_id(received, id).has_value();
           },
-          10s))
+          60s))
           << "no reply to the accept: " << received << sys_.logs();
     } else if (m.mask != 0) {
-      ASSERT_TRUE(watch.wait_for(m.mask, m.prefix, 10s)) << "navd never reached that step" << sys_.logs();
+      ASSERT_TRUE(watch.wait_for(m.mask, m.prefix, 60s)) << "navd never reached that step" << sys_.logs();
     }
     kill_navd();
     ASSERT_FALSE(HasFatalFailure());
     // What navd wrote before it died is still in our socket's receive buffer.
-    received += c.read_all(200ms);
+    received += c.read_until_closed(30s);
     const auto reply = reply_with_id(received, id);
 
     const std::string after_bytes = navd_test::read_file(file());

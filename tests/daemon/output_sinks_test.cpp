@@ -13,6 +13,7 @@
 #include <sys/socket.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
@@ -162,10 +163,12 @@ void poll(boost::asio::io_context& io) {
   io.poll();
 }
 
-/// Runs ready handlers until pred() or the iteration bound (a hang guard, not a timing test).
+/// Runs ready handlers until pred(), or `max_iterations` rounds when given; otherwise until a
+/// generous deadline (a hang guard: a loaded machine only takes longer, it never fails here).
 template <class P>
-bool pump(boost::asio::io_context& io, P pred, int max_iterations = 20000) {
-  for (int i = 0; i < max_iterations; ++i) {
+bool pump(boost::asio::io_context& io, P pred, int max_iterations = -1) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  for (int i = 0; max_iterations < 0 ? std::chrono::steady_clock::now() < deadline : i < max_iterations; ++i) {
     if (pred()) return true;
     io.restart();
     io.poll();

@@ -2,6 +2,7 @@
 // The calibration checkpoint file: round trip, atomic replacement, corrupt and stale files, and
 // the writer thread.
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -282,16 +283,24 @@ TEST(CalibrationCheckpoint, KillDuringWritesLeavesACompleteFile) {
         if (!save_checkpoint(path, sample(1000 * kNs, i)).empty()) ::_exit(1);
     }
     // Wait until the child has written at least one file this round, then kill it mid-stream.
-    const auto before = std::filesystem::exists(path) ? std::filesystem::last_write_time(path)
-                                                      : std::filesystem::file_time_type::min();
-    for (int i = 0; i < 100000; ++i) {
-      std::error_code ec;
-      if (std::filesystem::exists(path, ec) && std::filesystem::last_write_time(path, ec) != before) break;
-      ::usleep(100);
+    // Each save renames a new file into place, so a new inode at the path is a completed write
+    // (an mtime can repeat within the kernel's coarse timestamp tick).
+    const auto inode = [&]() -> ino_t {
+      struct stat st {};
+      return ::stat(path.c_str(), &st) == 0 ? st.st_ino : 0;
+    };
+    const ino_t before = inode();
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+    bool written = false;
+    while (!written && std::chrono::steady_clock::now() < deadline) {
+      const ino_t now = inode();
+      written = now != 0 && now != before;
+      if (!written) ::usleep(100);
     }
     ::kill(pid, SIGKILL);
     int status = 0;
     ::waitpid(pid, &status, 0);
+    ASSERT_TRUE(written) << "round " << round << ": the writer saved nothing within 60 s";
     const CheckpointLoadResult r = load_checkpoint(path, 1000 * kNs, 600.0);
     ASSERT_EQ(r.status, CheckpointLoad::loaded) << "round " << round << ": " << r.message;
     EXPECT_GE(r.checkpoint->resume.manoeuvre.elapsed_s, 1.0);

@@ -60,7 +60,8 @@ class SocatPty {
   void read_names(const std::string& link_a, const std::string& link_b) {
     std::string text;
     std::vector<std::string> ptys;
-    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(5);
+    // Generous: a loaded machine only starts socat later; a socat that died ends the wait at once.
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
     fcntl(err_fd_, F_SETFL, O_NONBLOCK);
     while (std::chrono::steady_clock::now() < deadline) {
       char buf[512];

@@ -261,7 +261,8 @@ class TcpTestServer {
       if (std::chrono::steady_clock::now() > deadline) return false;
       std::this_thread::sleep_for(2ms);
     }
-    timeval tv{2, 0};
+    // The client's command arrives when its io loop runs: a generous bound, only a hang reaches it.
+    timeval tv{30, 0};
     setsockopt(s.native_handle(), SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
     if (expect_rx) {
       std::string buf(expect_rx, '\0');

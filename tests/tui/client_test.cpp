@@ -80,9 +80,11 @@ TEST(TuiClient, SubscribesRestoresHistorySendsCommandsAndReconnects) {
   ASSERT_EQ(reqs.back().cmd, protocol::Command::calibration_accept);
   EXPECT_EQ(reqs.back().accept.only, (std::array<bool, 4>{false, false, true, true}));
 
-  navd.restart(std::chrono::milliseconds(600));
+  // Away until the client has noticed, then back (no fixed time away to race with).
+  navd.restart(std::chrono::hours(1));
   ASSERT_TRUE(pump(client, [&] { return client.connection().state == Connection::State::reconnecting; }));
   EXPECT_NE(client.connection().detail.find("retry in"), std::string::npos);
+  navd.come_back();
   hist.reset();
   ASSERT_TRUE(pump(client, [&] { return bool(hist = client.take_history()); }));
   EXPECT_EQ(client.connection().state, Connection::State::connected);

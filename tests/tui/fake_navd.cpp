@@ -64,6 +64,11 @@ void FakeNavd::restart(std::chrono::milliseconds down) {
   restart_pending_ = true;
 }
 
+void FakeNavd::come_back() {
+  std::lock_guard lock(mu_);
+  come_back_pending_ = true;
+}
+
 std::vector<protocol::Request> FakeNavd::requests() const {
   std::lock_guard lock(mu_);
   return requests_;
@@ -151,6 +156,10 @@ void FakeNavd::run() {
         listen_fd_ = -1;
         ::unlink(path_.c_str());
         down_until = std::chrono::steady_clock::now() + restart_down_;
+      }
+      if (come_back_pending_ && !restart_pending_) {
+        come_back_pending_ = false;
+        down_until = std::chrono::steady_clock::now();
       }
     }
     if (listen_fd_ < 0 && std::chrono::steady_clock::now() >= down_until) listen_now();

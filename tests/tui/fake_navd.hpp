@@ -25,6 +25,8 @@ class FakeNavd {
   void refuse_commands(std::string reason);
   /// Close every connection and the socket, stay away for `down`, then listen again.
   void restart(std::chrono::milliseconds down);
+  /// Ends a restart's time away now (a test that waits for the client to notice it first).
+  void come_back();
   std::vector<protocol::Request> requests() const;
   int count(protocol::Command c) const;
   protocol::CalibrationValues stored() const;
@@ -42,6 +44,7 @@ class FakeNavd {
   std::vector<protocol::Request> requests_;
   std::chrono::milliseconds restart_down_{0};
   bool restart_pending_ = false;
+  bool come_back_pending_ = false;
   std::atomic<bool> stop_{false};
   int listen_fd_ = -1;
   struct Peer {

@@ -234,9 +234,12 @@ TEST(TuiTmux, KeysAcceptOnlyGammaAndKAndARestartRestoresThePlots) {
   EXPECT_EQ(stored.misalignment_deg[2], converged.calibration.estimate.misalignment_deg[2]);
   EXPECT_EQ(stored.scale_factor, converged.calibration.estimate.scale_factor);
 
-  navd.restart(2000ms);
+  // Away until navtui has shown it noticed (a fixed time away could end before a loaded machine
+  // draws the screen), then back.
+  navd.restart(std::chrono::hours(1));
   ASSERT_TRUE(tmux.wait_for("reconnecting")) << tmux.capture();
   screens.add("navd restarted: reconnecting", tmux.capture());
+  navd.come_back();
   ASSERT_TRUE(tmux.wait_for("connected " + dir.path)) << tmux.capture();
   EXPECT_GE(navd.count(protocol::Command::history), 2);
   tmux.keys("3");

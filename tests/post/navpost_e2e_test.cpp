@@ -10,6 +10,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -29,6 +30,15 @@ using navd_test::run_command;
 using navd_test::TempDir;
 
 constexpr double kOutageStart_s = 150.0, kOutage_s = 150.0;
+
+/// The simulator's seed: 5, or NAVPOST_E2E_SEED (to check locally that the bounds below are not
+/// fitted to one seed's noise); empty when that is not a plain non-negative integer.
+std::string seed() {
+  const char* s = std::getenv("NAVPOST_E2E_SEED");
+  if (!s || !*s) return "5";
+  const std::string v = s;
+  return v.size() <= 9 && v.find_first_not_of("0123456789") == std::string::npos ? v : "";
+}
 
 struct Csv {
   std::vector<std::string> header;
@@ -60,8 +70,9 @@ class Navpost : public ::testing::Test {
   static void SetUpTestSuite() {
     dir_ = new TempDir();
     const std::string streams = *dir_ / "streams";
+    ASSERT_FALSE(seed().empty()) << "NAVPOST_E2E_SEED must be a non-negative integer";
     const std::string cmd = std::string(NAVSIM_EXE) +
-                            " export --trajectory traj03 --seed 5 --duration-s 420 --gnss-velocity on --wire --gnss-outage " +
+                            " export --trajectory traj03 --seed " + seed() + " --duration-s 420 --gnss-velocity on --wire --gnss-outage " +
                             std::to_string(kOutageStart_s) + "," + std::to_string(kOutage_s) + " --out " + streams +
                             " > /dev/null";
     ASSERT_EQ(run_command(cmd), 0) << cmd;
@@ -151,8 +162,15 @@ TEST_F(Navpost, SmoothsWithinItsSigmaAndBetterThanForwardInTheOutage) {
   const double rms_z = std::sqrt(z2 / n);
   RecordProperty("rms_normalised_error", std::to_string(rms_z));
   RecordProperty("outage_mid_error_m", std::to_string(sm_mid) + " smoothed, " + std::to_string(fwd_mid) + " forward");
-  EXPECT_LT(rms_z, 2.5) << "smoothed errors beyond their sigma";
-  EXPECT_GT(rms_z, 0.1) << "smoothed sigma far too pessimistic";
+  // The 90 % interval of this rms for a consistent sigma. The rows are not independent: the INS
+  // and DVL keep the track's shape to centimetres, so the smoothed error is the run's average
+  // GNSS error, nearly one offset per axis (measured over 20 seeds: autocorrelation 0.93 at 300 s
+  // lag, north and east correlated 0.09). So N = 1 per axis, rms^2 ~ chi2(2) / 2, whose quantiles
+  // are -ln(1 - p): [0.23, 1.73]. Measured: 0.39 (seed 5); seeds 1-20 from 0.24 to 2.23, 3 of
+  // them above (the pooled mean square 1.54: sigma somewhat optimistic on this short run).
+  const double lo = std::sqrt(-std::log(0.95)), hi = std::sqrt(-std::log(0.05));
+  EXPECT_LT(rms_z, hi) << "smoothed errors beyond their sigma";
+  EXPECT_GT(rms_z, lo) << "smoothed sigma too pessimistic";
   EXPECT_LE(sm_mid, fwd_mid + 0.05) << "smoothed " << sm_mid << " forward " << fwd_mid;
 }
 

@@ -2,6 +2,10 @@
 # SPDX-License-Identifier: Apache-2.0
 # One navpost run against the simulator's truth: prints one JSON line of consistency numbers.
 #   navpost_mc_eval.py OUT_DIR TRUTH_CSV ALPHA BETA GAMMA K [--gap START_S,DURATION_S]
+#                      [--first-eight-end T_S] [--survey START_S,END_S]
+# --first-eight-end: the forward filter's calibration and sigma at that truth time (the end of
+# traj03x2's first eight: the calibration a single eight gives). --survey: the horizontal error,
+# sigma and rms(error/sigma), smoothed and forward, between those truth times.
 # Truth time: the recording's monotonic origin is 1000 s and IMU frames arrive 1.5 ms late (tests/daemon/wire_timeline.hpp) and
 # navsim's wire UTC starts at 2026-01-01T00:00:00Z, so truth t = t_s - 1000 - 0.0015 = utc - 1767225600.
 # The errors are taken on t_s (the filter's own time base); the best time shift and the UTC
@@ -103,6 +107,54 @@ def aggregate(paths):
         print('calibration smoothed sigma / forward final sigma (min..max): ' +
               ', '.join(f'{a} {q[0]:.3f}..{q[-1]:.3f}' for a, q in zip(names, ratio)))
         print('calibration mean smoothed sigma: ' + ', '.join(f'{a} {v:.4g}' for a, v in zip(names, sig)) + ' (deg, deg, deg, -)')
+        if all('first_eight' in r for r in runs):
+            f1 = [r['first_eight'] for r in runs]
+            z1 = [math.sqrt(sum((f['fwd_cal_err'][i] / f['fwd_cal_sigma'][i]) ** 2 for f in f1) / len(f1)) for i in range(4)]
+            s1 = [sum(f['fwd_cal_sigma'][i] for f in f1) / len(f1) for i in range(4)]
+            e1 = [math.sqrt(sum(f['fwd_cal_err'][i] ** 2 for f in f1) / len(f1)) for i in range(4)]
+            e2 = [math.sqrt(sum(r['cal_err'][i] ** 2 for r in runs) / len(runs)) for i in range(4)]
+            q = [sorted(r['cal_sigma'][i] / f['fwd_cal_sigma'][i] for r, f in zip(runs, f1)) for i in range(4)]
+            print(f'first eight only (forward at {f1[0]["t_s"]:.1f} s): mean sigma ' +
+                  ', '.join(f'{a} {v:.4g}' for a, v in zip(names, s1)) + '; rms error ' +
+                  ', '.join(f'{a} {v:.4g}' for a, v in zip(names, e1)) + '; rms(error/sigma) ' +
+                  ', '.join(f'{a} {z:.2f}' for a, z in zip(names, z1)))
+            print('both (smoothed): mean sigma ' + ', '.join(f'{a} {v:.4g}' for a, v in zip(names, sig)) +
+                  '; rms error ' + ', '.join(f'{a} {v:.4g}' for a, v in zip(names, e2)))
+            print('sigma both / first only: mean-of-sigma ratio ' +
+                  ', '.join(f'{a} {sig[i] / s1[i]:.3f}' for i, a in enumerate(names)) + '; per run min..median..max ' +
+                  ', '.join(f'{a} {v[0]:.3f}..{v[len(v) // 2]:.3f}..{v[-1]:.3f}' for a, v in zip(names, q)) +
+                  '; rms-error ratio ' + ', '.join(f'{a} {e2[i] / e1[i]:.3f}' for i, a in enumerate(names)))
+        if all('survey_end' in r for r in runs) and all('first_eight' in r for r in runs):
+            se = [r['survey_end'] for r in runs]
+            s2 = [sum(f['fwd_cal_sigma'][i] for f in se) / len(se) for i in range(4)]
+            z2 = [math.sqrt(sum((f['fwd_cal_err'][i] / f['fwd_cal_sigma'][i]) ** 2 for f in se) / len(se)) for i in range(4)]
+            print(f'forward at the survey\'s end ({se[0]["t_s"]:.1f} s): mean sigma ' +
+                  ', '.join(f'{a} {v:.4g}' for a, v in zip(names, s2)) + '; rms(error/sigma) ' +
+                  ', '.join(f'{a} {z:.2f}' for a, z in zip(names, z2)) + '; sigma / first eight only ' +
+                  ', '.join(f'{a} {s2[i] / s1[i]:.3f}' for i, a in enumerate(names)) + '; both / survey end ' +
+                  ', '.join(f'{a} {sig[i] / s2[i]:.3f}' for i, a in enumerate(names)))
+        if all('live' in r for r in runs):
+            lv = [r['live'] for r in runs]
+            ls = [sum(x['cal_sigma'][i] for x in lv) / len(lv) for i in range(4)]
+            le = [math.sqrt(sum(x['cal_err'][i] ** 2 for x in lv) / len(lv)) for i in range(4)]
+            lz = [math.sqrt(sum((x['cal_err'][i] / x['cal_sigma'][i]) ** 2 for x in lv) / len(lv)) for i in range(4)]
+            e2 = [math.sqrt(sum(r['cal_err'][i] ** 2 for r in runs) / len(runs)) for i in range(4)]
+            acc = sorted(x['accept_s'] for x in lv)
+            print(f'navd live (a session from 1 s, accepted at convergence: {acc[0]:.0f}..{acc[len(acc) // 2]:.0f}..{acc[-1]:.0f} s):'
+                  ' mean sigma ' + ', '.join(f'{a} {v:.4g}' for a, v in zip(names, ls)) + '; rms error ' +
+                  ', '.join(f'{a} {v:.4g}' for a, v in zip(names, le)) + '; rms(error/sigma) ' +
+                  ', '.join(f'{a} {z:.2f}' for a, z in zip(names, lz)))
+            print('navpost / navd live: mean-sigma ratio ' + ', '.join(f'{a} {sig[i] / ls[i]:.3f}' for i, a in enumerate(names)) +
+                  '; rms-error ratio ' + ', '.join(f'{a} {e2[i] / le[i]:.3f}' for i, a in enumerate(names)))
+        if all('survey' in r for r in runs):
+            n = sum(r['survey']['n'] for r in runs)
+            sv = {k: sum(r['survey'][k] for r in runs) for k in ('sm_e2', 'fw_e2', 'sm_s2', 'fw_s2', 'sm_z2', 'fw_z2')}
+            print(f'survey between the eights ({n} rows): horizontal rms error smoothed {math.sqrt(sv["sm_e2"] / n):.3f} m,'
+                  f' forward {math.sqrt(sv["fw_e2"] / n):.3f} m; rms sigma_h smoothed {math.sqrt(sv["sm_s2"] / n):.3f} m,'
+                  f' forward {math.sqrt(sv["fw_s2"] / n):.3f} m; rms(error/sigma) N+E smoothed'
+                  f' {math.sqrt(sv["sm_z2"] / (2 * n)):.2f}, forward {math.sqrt(sv["fw_z2"] / (2 * n)):.2f};'
+                  f' max error over runs smoothed {max(r["survey"]["sm_max"] for r in runs):.2f} m,'
+                  f' forward {max(r["survey"]["fw_max"] for r in runs):.2f} m')
         if all('gap_mid_error_m' in r for r in runs):
             g = [r['gap_mid_error_m'] for r in runs]
             sm = math.sqrt(sum(x['smoothed'] ** 2 for x in g) / len(g))
@@ -125,6 +177,10 @@ def main():
     ap.add_argument('out'); ap.add_argument('truth')
     ap.add_argument('cal', type=float, nargs=4)
     ap.add_argument('--gap')
+    ap.add_argument('--first-eight-end', type=float)
+    ap.add_argument('--survey')
+    ap.add_argument('--live', help="navd --replay's summary JSON of the run with a calibration accepted at convergence")
+    ap.add_argument('--live-accept-s', type=float)
     a = ap.parse_args()
     c, rows = read_csv(a.out + '/trajectory.csv')
     tr = Truth(a.truth)
@@ -209,7 +265,48 @@ def main():
     res['cal_sigma'] = cal['sigma_']
     res['fwd_cal_err'] = [cal['forward_'][i] - a.cal[i] for i in range(4)]
     res['fwd_cal_sigma'] = cal['sigma_forward_']
+    if a.first_eight_end is not None:
+        r = nearest_row(rows, c, a.first_eight_end)
+        cols = ['misalignment_alpha_deg', 'misalignment_beta_deg', 'misalignment_gamma_deg', 'scale_factor']
+        res['first_eight'] = {'t_s': r[c['t_s']] - MONO_ORIGIN_S - IMU_DELAY_S,
+                              'fwd_cal_err': [r[c['fwd_' + k]] - a.cal[i] for i, k in enumerate(cols)],
+                              'fwd_cal_sigma': [r[c['fwd_sigma_' + k]] for k in cols]}
+    if a.survey:
+        s0, s1 = (float(v) for v in a.survey.split(','))
+        acc = {'n': 0, 'sm_e2': 0.0, 'fw_e2': 0.0, 'sm_s2': 0.0, 'fw_s2': 0.0, 'sm_z2': 0.0, 'fw_z2': 0.0,
+               'sm_max': 0.0, 'fw_max': 0.0}
+        for r in rows:
+            t = r[c['t_s']] - MONO_ORIGIN_S - IMU_DELAY_S
+            if not s0 <= t <= s1:
+                continue
+            x = tr.at(t)
+            if x is None:
+                continue
+            e, fe = errors(r, c, x), errors(r, c, x, 'fwd_')
+            acc['n'] += 1
+            for tag, err, p in (('sm', e, ''), ('fw', fe, 'fwd_')):
+                acc[tag + '_e2'] += err['n'] ** 2 + err['e'] ** 2
+                acc[tag + '_s2'] += r[c[p + 'sigma_n_m']] ** 2 + r[c[p + 'sigma_e_m']] ** 2
+                acc[tag + '_z2'] += (err['n'] / r[c[p + 'sigma_n_m']]) ** 2 + (err['e'] / r[c[p + 'sigma_e_m']]) ** 2
+                acc[tag + '_max'] = max(acc[tag + '_max'], math.hypot(err['n'], err['e']))
+        res['survey'] = acc
+        # The forward calibration where the survey ends (before the second eight): what the hour
+        # of survey lines added on its own.
+        r = nearest_row(rows, c, s1)
+        cols = ['misalignment_alpha_deg', 'misalignment_beta_deg', 'misalignment_gamma_deg', 'scale_factor']
+        res['survey_end'] = {'t_s': r[c['t_s']] - MONO_ORIGIN_S - IMU_DELAY_S,
+                             'fwd_cal_err': [r[c['fwd_' + k]] - a.cal[i] for i, k in enumerate(cols)],
+                             'fwd_cal_sigma': [r[c['fwd_sigma_' + k]] for k in cols]}
+    if a.live:
+        c_live = json.load(open(a.live))['final']['calibration']
+        held = c_live['stored']['misalignment_deg'] + [c_live['stored']['scale_factor']]
+        held_sigma = c_live['stored_sigma']['misalignment_deg'] + [c_live['stored_sigma']['scale_factor']]
+        res['live'] = {'accept_s': a.live_accept_s, 'cal_err': [held[i] - a.cal[i] for i in range(4)],
+                       'cal_sigma': held_sigma}
     print(json.dumps(res))
+
+def nearest_row(rows, c, t_truth):
+    return min(rows, key=lambda r: abs(r[c['t_s']] - MONO_ORIGIN_S - IMU_DELAY_S - t_truth))
 
 if __name__ == '__main__':
     main()

@@ -31,3 +31,8 @@ gtest_discover_tests(post_navpost_e2e_test DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 add_executable(post_wire_recording wire_recording.cpp)
 target_include_directories(post_wire_recording PRIVATE ${PROJECT_SOURCE_DIR}/tests/daemon)
 target_link_libraries(post_wire_recording PRIVATE navd_app navd_record navd_warnings)
+
+# Not a test: the same with a calibration session's commands, for measure-navpost.sh's live set.
+add_executable(post_live_calibration_recording live_calibration_recording.cpp)
+target_include_directories(post_live_calibration_recording PRIVATE ${PROJECT_SOURCE_DIR}/tests/daemon)
+target_link_libraries(post_live_calibration_recording PRIVATE navd_app navd_record navd_warnings)

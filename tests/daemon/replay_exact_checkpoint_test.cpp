@@ -10,7 +10,9 @@
 // started after the alignment and running at the cut.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <sstream>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -242,6 +244,34 @@ TEST(ReplayExactCheckpoint, TheSecondFileAloneContinuesAsTheWholeRecording) {
       << read_file(dir / "second.err");
   const nlohmann::json out = nlohmann::json::parse(read_file(dir / "second.json"));
   EXPECT_EQ(out.at("final").at("phase"), "navigating");
+
+  // navpost smooth of the second file alone: its trajectory begins at the checkpoint (an
+  // alignment would take the ~300 s of this configuration, longer than the file).
+  ASSERT_EQ(run_command(std::string(NAVPOST_EXE) + " smooth " + (dir / "second") + " --out " + (dir / "post") + " > " +
+                        (dir / "post.out") + " 2>&1"),
+            0)
+      << read_file(dir / "post.out");
+  std::istringstream csv(read_file(dir / "post/trajectory.csv"));
+  std::string head, first;
+  std::getline(csv, head);
+  ASSERT_TRUE(std::getline(csv, first)) << "navpost smoothed nothing of the second file";
+  std::size_t rows = 1;
+  for (std::string l; std::getline(csv, l);) ++rows;
+  const std::size_t t_col = [&] {
+    std::size_t col = 0;
+    std::istringstream h(head);
+    for (std::string name; std::getline(h, name, ','); ++col)
+      if (name == "t_s") return col;
+    return std::string::npos;
+  }();
+  ASSERT_NE(t_col, std::string::npos) << head;
+  std::istringstream r(first);
+  std::string cell;
+  for (std::size_t c = 0; c <= t_col; ++c) std::getline(r, cell, ',');
+  EXPECT_LT(std::fabs(std::stod(cell) - static_cast<double>(cut_t_ns) * 1e-9), 0.5) << "the trajectory does not begin at the checkpoint";
+  EXPECT_GT(rows, 70u) << "fewer rows than the file's 79 s";
+  std::printf("navpost smooth of the second file: %zu rows from %.2f s after the checkpoint\n", rows,
+              std::stod(cell) - static_cast<double>(cut_t_ns) * 1e-9);
 }
 
 }  // namespace

@@ -67,7 +67,9 @@ class Daemon final : public ControlHandler {
         watchdog_(io_, [this] { return nav_.heartbeat(); },
                   [] { log::error("navigation thread stalled: watchdog pings withheld"); }),
         position_wait_(cfg.start.wait_for_position_s),
-        resumer_(cfg) {}
+        resumer_(cfg) {
+    recording_.set_channel_state([this](nav::NavigatorState& st) { sensors_.save_state(st); });
+  }
 
   int run();
 

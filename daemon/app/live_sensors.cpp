@@ -168,6 +168,14 @@ void LiveSensors::track_transports() {
   }
 }
 
+void LiveSensors::save_state(nav::NavigatorState& out) {
+  out = nav::NavigatorState{};
+  nav::StateWriter w(out);
+  utc_.visit_state(w, "utc.");
+  for (std::size_t i = 0; i < sensors_.size(); ++i)
+    if (sensors_[i].channel) sensors_[i].channel->visit_state(w, "channel." + std::to_string(i) + ".");
+}
+
 void LiveSensors::fill(DaemonHealth& h, std::int64_t now_ns) {
   for (Sensor& ls : sensors_) {
     if (!ls.channel) continue;

@@ -41,6 +41,9 @@ class LiveSensors final : public NavInputSink {
   void track_transports();
   /// Each channel's health and its part of the time sync.
   void fill(DaemonHealth& h, std::int64_t now_ns);
+  /// The UTC clock's and the channels' state at this instant (a recording's cut; the replay's
+  /// channels read the same names, daemon/app/replay.cpp).
+  void save_state(nav::NavigatorState& out);
 
   // NavInputSink (I/O thread): the channels' samples go to the navigation thread.
   bool push_imu(const ImuInput& in) override { return nav_.push_imu(in); }

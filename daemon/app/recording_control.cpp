@@ -6,6 +6,7 @@
 
 #include "daemon/app/command_mapping.hpp"
 #include "daemon/app/recording_prologue.hpp"
+#include "daemon/app/state_marker.hpp"
 #include "daemon/app/version.hpp"
 #include "daemon/log/log.hpp"
 
@@ -36,6 +37,24 @@ void RecordingControl::start(std::function<void(bool ok)> then) {
   static_cast<void>(nav_.poll_snapshot());  // the newest state for a recording started mid-run
   for (const std::string& m : recording_prologue(start_.stored.current.calibration, nav_.snapshot().solution))
     recorder_.write_marker(kCommandSource, time_.now(), m);
+  file_expected_ = true;
+  begin_checkpoint();
+}
+
+void RecordingControl::begin_checkpoint() {
+  if (!save_channels_ || nav_.snapshot().solution.phase != nav::AlignPhase::Navigating) return;
+  if (checkpoint_pending_) {
+    // The previous request's answer would be from before this cut: drop it, ask again.
+    EngineState stale;
+    nav::Solution unused;
+    if (!nav_.take_state(stale, unused)) return;  // not answered yet: this file goes without
+    checkpoint_pending_ = false;
+  }
+  nav::NavigatorState channels;
+  save_channels_(channels);
+  const std::int64_t now = time_.now();
+  recorder_.write_marker(kCommandSource, now, cut_marker(++cut_id_, channels));
+  checkpoint_pending_ = nav_.request_state(now);
 }
 
 void RecordingControl::new_file() {
@@ -67,6 +86,17 @@ void RecordingControl::record_command(std::int64_t t_ns, const protocol::Request
 
 void RecordingControl::update_prologue(const NavSnapshot& s) {
   if (!recorder_.recording()) return;
+  EngineState st;
+  nav::Solution sol;
+  if (checkpoint_pending_ && nav_.take_state(st, sol)) {
+    checkpoint_pending_ = false;
+    if (std::optional<std::string> m = state_marker(sol, st, cut_id_)) recorder_.write_marker(kCommandSource, time_.now(), *m);
+  }
+  if (recorder_.stats().file != file_) {
+    file_ = recorder_.stats().file;
+    if (!file_expected_ && !file_.empty()) begin_checkpoint();  // rotated by size
+    file_expected_ = false;
+  }
   std::string prologue;
   for (const std::string& m : recording_prologue(start_.stored.current.calibration, s.solution)) {
     if (!prologue.empty()) prologue += '\n';

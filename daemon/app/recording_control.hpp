@@ -25,6 +25,7 @@ class RecordingControl {
  public:
   static constexpr std::uint16_t kCommandSource = 0xFFFF;  // recorder source id of command markers
   using UtcNow = std::function<std::optional<std::int64_t>()>;
+  using SaveChannels = std::function<void(nav::NavigatorState&)>;
 
   /// `start` holds the calibration navd runs with (its current entry), read at each file's start.
   RecordingControl(boost::asio::io_context& io, const DaemonConfig& cfg, const TimeBase& time,
@@ -42,8 +43,13 @@ class RecordingControl {
   void command(const protocol::Request& request, ReplyCallback done);
   /// A command sent to the engine at `t_ns`, recorded when recording.
   void record_command(std::int64_t t_ns, const protocol::Request& request);
-  /// The prologue of the next rotated file: the calibration and the filter's state of now.
+  /// The prologue of the next rotated file: the calibration and the filter's state of now. Also
+  /// completes a file's exact checkpoint (begin_checkpoint) once the navigation thread holds it,
+  /// and begins one when the recorder has rotated to a new file. Called at 10 Hz.
   void update_prologue(const NavSnapshot& s);
+  /// What saves the sensor channels' and clocks' state (LiveSensors::save_state); without it the
+  /// files carry only the version-1 checkpoint.
+  void set_channel_state(SaveChannels save) { save_channels_ = std::move(save); }
   void flush();
   void fill(RecordingHealth& h) const;
 
@@ -55,6 +61,14 @@ class RecordingControl {
   NavThread& nav_;
   const StartCalibration& start_;
   UtcNow utc_now_;
+  /// The exact checkpoint of a file (state_marker.hpp): the cut marker (channels, now) and a
+  /// request to the navigation thread, whose answer becomes the state marker.
+  void begin_checkpoint();
+  SaveChannels save_channels_;
+  std::uint64_t cut_id_ = 0;
+  bool checkpoint_pending_ = false;
+  std::string file_;           ///< the recorder's file when last seen
+  bool file_expected_ = false;  ///< start() asked for a new file: its checkpoint is begun already
 };
 
 }  // namespace navd

@@ -6,6 +6,7 @@
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <iostream>
 #include <thread>
 
@@ -116,6 +117,7 @@ struct Opening {
 
 Opening read_opening(record::LogReader& reader, record::LogEntry first) {
   Opening o;
+  std::map<std::uint64_t, std::pair<std::size_t, nav::NavigatorState>> cuts;  // id: records before it, state
   const std::size_t file = first.file_index;
   const std::int64_t t0 = first.record.t_mono_ns;
   for (std::optional<record::LogEntry> e = std::move(first); e; e = reader.next()) {
@@ -126,11 +128,21 @@ Opening read_opening(record::LogReader& reader, record::LogEntry first) {
     }
     if (r.type == record::RecordType::marker) {
       std::string error;
+      if (auto cut = parse_cut_marker(marker_text(r), &error)) {
+        cuts[cut->id] = {o.records.size(), std::move(cut->channels)};
+        continue;
+      }
       if (auto st = parse_state_marker_full(marker_text(r), &error)) {
         const bool exact = st->version >= 2;
         if (exact || !o.checkpoint) o.checkpoint = std::move(st);
-        if (exact) break;
-        continue;
+        if (!exact) continue;
+        // The records before its cut are in the state (the channels' part is the cut's).
+        if (const auto it = o.checkpoint->cut_id ? cuts.find(*o.checkpoint->cut_id) : cuts.end(); it != cuts.end()) {
+          o.records.erase(o.records.begin(), o.records.begin() + static_cast<std::ptrdiff_t>(it->second.first));
+          if (o.checkpoint->exact && o.checkpoint->exact->channels.integers.empty())
+            o.checkpoint->exact->channels = std::move(it->second.second);
+        }
+        break;
       }
       if (!error.empty()) log::warn("replay: a checkpoint marker that cannot be read ({}): ignored", error);
     }
@@ -201,7 +213,7 @@ class RecordFeeder {
       return;
     }
     // A later checkpoint (a rotated file's) is only for a replay starting at that file.
-    if (text.substr(0, 6) == "state ") return;
+    if (text.substr(0, 6) == "state " || text.substr(0, 10) == "state-cut ") return;
     if (auto req = parse_command_marker(text))
       if (auto body = engine_command_for(*req)) engine_.on_command(EngineCommand{++res.commands, nav::Time{r.t_mono_ns}, *body});
   }

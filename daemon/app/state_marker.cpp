@@ -13,6 +13,7 @@ namespace navd {
 namespace {
 
 constexpr std::string_view kPrefix = "state ";
+constexpr std::string_view kCutPrefix = "state-cut ";
 constexpr int kVersion = 2;
 
 nlohmann::json vec(const nav::Vec3& v) { return {v.x(), v.y(), v.z()}; }
@@ -119,6 +120,36 @@ std::optional<std::string> state_marker(const nav::Solution& s, const EngineStat
   return std::string(kPrefix) + j.dump();
 }
 
+std::optional<std::string> state_marker(const nav::Solution& s, const EngineState& exact, std::uint64_t cut_id) {
+  std::optional<std::string> m = state_marker(s, exact);
+  if (!m) return m;
+  nlohmann::json j = nlohmann::json::parse(m->substr(kPrefix.size()));
+  j["cut_id"] = cut_id;
+  return std::string(kPrefix) + j.dump();
+}
+
+std::string cut_marker(std::uint64_t id, const nav::NavigatorState& channels) {
+  nlohmann::json j;
+  j["id"] = id;
+  j["channels"] = values_json(channels);
+  return std::string(kCutPrefix) + j.dump();
+}
+
+std::optional<ParsedCutMarker> parse_cut_marker(std::string_view text, std::string* error) {
+  if (text.substr(0, kCutPrefix.size()) != kCutPrefix) return std::nullopt;
+  const nlohmann::json j = nlohmann::json::parse(text.substr(kCutPrefix.size()), nullptr, false);
+  try {
+    if (j.is_discarded() || !j.is_object()) throw std::invalid_argument("not a JSON object");
+    ParsedCutMarker c;
+    c.id = j.at("id").get<std::uint64_t>();
+    c.channels = values_from(j.at("channels"), "channels");
+    return c;
+  } catch (const std::exception& e) {
+    if (error) *error = std::string("the cut marker: ") + e.what();
+    return std::nullopt;
+  }
+}
+
 std::optional<ParsedStateMarker> parse_state_marker_full(std::string_view text, std::string* error) {
   if (text.substr(0, kPrefix.size()) != kPrefix) return std::nullopt;
   const auto fail = [&](const std::string& why) -> std::optional<ParsedStateMarker> {
@@ -135,6 +166,7 @@ std::optional<ParsedStateMarker> parse_state_marker_full(std::string_view text, 
     return fail(std::string("the state marker's version-1 fields: ") + e.what());
   }
   if (out.version < 2) return out;
+  if (j.contains("cut_id") && j.at("cut_id").is_number_unsigned()) out.cut_id = j.at("cut_id").get<std::uint64_t>();
   if (out.version > kVersion) {
     out.exact_error = "state marker version " + std::to_string(out.version) + ", this navd reads up to " +
                       std::to_string(kVersion);

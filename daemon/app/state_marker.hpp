@@ -33,12 +33,26 @@ namespace navd {
 std::optional<std::string> state_marker(const nav::Solution& s);
 /// Version 2: `s` is the solution of the state `exact` (NavEngine::save_held_state).
 std::optional<std::string> state_marker(const nav::Solution& s, const EngineState& exact);
+/// The same, completing the cut marker `cut_id` (its channels' state).
+std::optional<std::string> state_marker(const nav::Solution& s, const EngineState& exact, std::uint64_t cut_id);
+
+/// The I/O side's part of a version-2 checkpoint, written at the cut itself (the records after
+/// it follow that state): the clock models and decoders (EngineState::channels), and the id the
+/// state marker that completes it names.
+std::string cut_marker(std::uint64_t id, const nav::NavigatorState& channels);
+struct ParsedCutMarker {
+  std::uint64_t id = 0;
+  nav::NavigatorState channels;
+};
+/// Nothing when `text` is not a cut marker; `error` says why one that begins like it is not.
+std::optional<ParsedCutMarker> parse_cut_marker(std::string_view text, std::string* error = nullptr);
 
 struct ParsedStateMarker {
   int version = 1;
   nav::InitialState initial;          ///< version 1's fields (every version has them)
   std::optional<EngineState> exact;   ///< version 2's exact state when it reads back whole
   std::string exact_error;            ///< why a version-2 marker's exact state was not read
+  std::optional<std::uint64_t> cut_id;  ///< the cut marker it completes
 };
 
 /// Nothing when `text` is not a state marker; `error` (when given) says why a text that begins

@@ -95,7 +95,9 @@ bool NavThread::pop_reply(EngineReply& out) {
   return true;
 }
 
-bool NavThread::request_state() {
+bool NavThread::request_state(std::int64_t not_before_rx_ns) {
+  if (state_request_.load(std::memory_order_acquire) != kIdle) return false;
+  state_not_before_rx_ns_.store(not_before_rx_ns, std::memory_order_relaxed);
   int idle = kIdle;
   if (!state_request_.compare_exchange_strong(idle, kAsked, std::memory_order_acq_rel)) return false;
   wake();
@@ -199,7 +201,8 @@ void NavThread::run() {
       compose_outputs(imu, stamps);
       changed = true;
       // After the step's output: the copy (tens of microseconds) does not delay that sample.
-      if (state_request_.load(std::memory_order_acquire) == kAsked && engine_.hold_state()) {
+      if (state_request_.load(std::memory_order_acquire) == kAsked &&
+          imu.t_rx.ns >= state_not_before_rx_ns_.load(std::memory_order_relaxed) && engine_.hold_state()) {
         state_request_.store(kHeld, std::memory_order_release);
         const std::uint64_t one = 1;
         if (notify_fd_ >= 0) static_cast<void>(write(notify_fd_, &one, sizeof one));

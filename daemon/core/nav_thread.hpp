@@ -77,8 +77,10 @@ class NavThread {
 
   /// A checkpoint for a recording's state marker: the navigation thread copies the engine's state
   /// at its next checkpoint point (NavEngine::hold_state; a copy into storage allocated once,
-  /// nothing serialized there) and notifies. False when one is already asked for or held.
-  bool request_state();
+  /// nothing serialized there) and notifies; only from an IMU sample received at or after
+  /// `not_before_rx_ns` (a recording's cut: the inputs before it are in the previous file).
+  /// False when one is already asked for or held.
+  bool request_state(std::int64_t not_before_rx_ns = 0);
   /// The asked-for state once held: the values and their solution (allocates, the I/O thread),
   /// then true; false while not held yet.
   bool take_state(EngineState& out, nav::Solution& solution);
@@ -123,6 +125,7 @@ class NavThread {
   /// kIdle (I/O thread, after reading the copy). Each side touches the copy only in its turn.
   enum : int { kIdle, kAsked, kHeld };
   std::atomic<int> state_request_{kIdle};
+  std::atomic<std::int64_t> state_not_before_rx_ns_{0};
   std::atomic<std::uint64_t> heartbeat_{0};
   std::atomic<std::uint64_t> imu_overflows_{0}, aiding_overflows_{0}, nmea_overflows_{0};
   // I/O thread only: commands pushed and not yet answered by a popped reply (at most the reply

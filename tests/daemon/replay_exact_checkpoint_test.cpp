@@ -190,19 +190,26 @@ TEST(ReplayExactCheckpoint, TheSecondFileAloneContinuesAsTheWholeRecording) {
       });
   ASSERT_TRUE(state) << "no checkpoint point 40 s into the navigation";
   ASSERT_TRUE(channels_at.count(cut_record - kBefore));
-  state->channels = channels_at.at(cut_record - kBefore);
-  EXPECT_FALSE(state->channels.integers.empty()) << "the IMU channel has no clock state";
+  const nav::NavigatorState& channels = channels_at.at(cut_record - kBefore);
+  EXPECT_FALSE(channels.integers.empty()) << "the IMU channel has no clock state";
   ASSERT_EQ(live.at(cut_t_ns).mode, nav::CalibrationMode::Calibrate) << "the calibration is not running at the cut";
-  const std::string marker = *navd::state_marker(state_solution, *state);
+  constexpr std::uint64_t kCutId = 7;
+  const std::string marker = *navd::state_marker(state_solution, *state, kCutId);
   std::printf("exact checkpoint: %zu bytes of marker\n", marker.size());
   ASSERT_LT(marker.size(), std::size_t{1} << 20) << "beyond a record's payload";
 
-  // The file navd writes: its first records from the cut, the checkpoint a few records later (the
-  // navigation thread's answer), then the rest.
-  std::vector<Rec> second{{whole[cut_record - kBefore].t_ns, -1, navd::start_marker(start_calibration())}};
-  for (std::size_t i = cut_record - kBefore; i < whole.size(); ++i) {
+  // The file navd writes on a rotation: its first records (the recorder rotated before the I/O
+  // thread saw it), the cut marker (the channels' state there), the records after the cut, the
+  // state marker a few records later (the navigation thread's answer), then the rest.
+  std::vector<Rec> second{{whole[cut_record - kBefore - 2].t_ns, -1, navd::start_marker(start_calibration())}};
+  std::size_t state_at = 0;
+  for (std::size_t i = cut_record - kBefore - 2; i < whole.size(); ++i) {
+    if (i == cut_record - kBefore) second.push_back({whole[i].t_ns, -1, navd::cut_marker(kCutId, channels)});
     second.push_back(whole[i]);
-    if (i == cut_record) second.push_back({whole[i].t_ns, -1, marker});
+    if (i == cut_record) {
+      state_at = second.size();
+      second.push_back({whole[i].t_ns, -1, marker});
+    }
   }
   write(dir / "second", second, chunks);
   const Track part = replay(dir / "second");
@@ -227,7 +234,7 @@ TEST(ReplayExactCheckpoint, TheSecondFileAloneContinuesAsTheWholeRecording) {
   // (navigating at once, no longer exact), with the reason.
   nlohmann::json j = nlohmann::json::parse(marker.substr(6));
   j["exact"]["navigator"]["reals"].erase("eskf.P");
-  second[kBefore + 2].marker = "state " + j.dump();
+  second[state_at].marker = "state " + j.dump();
   write(dir / "damaged", second, chunks);
   const Track fallback = replay(dir / "damaged");
   ASSERT_FALSE(fallback.empty());

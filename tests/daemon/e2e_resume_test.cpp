@@ -36,6 +36,16 @@ constexpr std::size_t kWindowSamples = static_cast<std::size_t>(kStableWindowS) 
 const std::vector<std::string> kHoldAfter = {"--hold-after-s", "1200"};
 constexpr double kScenarioS = 1630.0 + 1200.0;
 constexpr double kPriorSigmaDeg = 5.0;  // config/navd.toml's prior_sigma_misalignment_deg
+// Collecting after the restart until converged again. Resumed, sigma starts where it was at the
+// kill (converged, or for k near its floor) and the window is restored full, so what holds it
+// back is the window's spread: the estimate's step after the restart (cross-covariances lost,
+// heading re-aligned to 1 deg) settles with the gains the filter had before the kill, within one
+// window, and then has to age out of it (kStableWindowS). Measured: 27, 30 and 145 s in three
+// runs (in the last, k's step had to leave the window). From a fresh prior the uninterrupted
+// calibration needs ~460 s of collecting (sigma from 5 deg to 0.1 deg), never less than a full
+// window plus the time sigma takes to fall, so this bound fails without the resume (measured
+// with resume_within_s = 0 for the restart and the calibration started again: 513 s).
+constexpr double kReconvergeBoundS = 2.0 * kStableWindowS;
 
 std::vector<std::string> emulator_args() {
   auto a = sea_trial_emulator_args();
@@ -115,7 +125,7 @@ TEST(E2eResume, KillNineMidCalibrationThenTheRestartContinuesItAndConverges) {
         resumed = sys.status();
         return resumed && (*resumed)["calibration"].value("mode", "") == "calibrate";
       },
-      10s))
+      60s))
       << (resumed ? (*resumed)["calibration"].dump() : "no status") << sys.logs();
   const json& cal = (*resumed)["calibration"];
   ASSERT_TRUE(cal["resumed"].is_string()) << cal.dump();
@@ -131,6 +141,17 @@ TEST(E2eResume, KillNineMidCalibrationThenTheRestartContinuesItAndConverges) {
     EXPECT_NEAR(est->misalignment_deg[i], cp_values.misalignment_deg[i], 3.0 * cp_sigma.misalignment_deg[i]) << cal.dump();
   }
   EXPECT_LT(sig->misalignment_deg[2], 0.5 * kPriorSigmaDeg) << cal.dump();
+  EXPECT_LE(sig->scale_factor, cp_sigma.scale_factor * (1.0 + 1e-6)) << cal.dump();
+  // The angles below their convergence thresholds: the checkpoint comes after the first
+  // convergence and sigma only falls (no random walk), where a fresh prior is 10 to 50 times
+  // above them. Not k: its threshold adds the sound-speed floor, which a resume evaluates afresh
+  // from the restart (measured: sigma 0.00185 against a threshold of 0.00169 there).
+  ASSERT_EQ(cal.value("parameters", json::array()).size(), 4u) << cal.dump();
+  for (const json& p : cal["parameters"]) {
+    if (p.value("name", "") == "k") continue;
+    EXPECT_LE(p.value("sigma", 1e9), p.value("threshold", 0.0)) << p.dump();
+  }
+  const double restart_collecting_s = cal["manoeuvre"].value("collecting_s", 0.0);
   EXPECT_GE(cal["manoeuvre"].value("distance_m", 0.0), cp->resume.manoeuvre.distance_m) << cal.dump();
   EXPECT_GE(cal["manoeuvre"].value("collecting_s", 0.0), cp->resume.manoeuvre.collecting_s) << cal.dump();
   EXPECT_GE(cal["manoeuvre"].value("straight_legs", -1), cp->resume.manoeuvre.straight_legs) << cal.dump();
@@ -188,13 +209,15 @@ TEST(E2eResume, KillNineMidCalibrationThenTheRestartContinuesItAndConverges) {
   ASSERT_TRUE(accept_reply->value("saved", false)) << accept_reply->dump();
   // The restored window judged stability from the first second of collecting again: no wait for
   // a window to fill (kStableWindowS of collecting if it had started over; only the samples the
-  // checkpoint lacks, should the I/O thread have missed some). The time to converge again is
-  // printed, not bounded: k's estimate may move after the restart (its cross-covariance with the
-  // sound-speed state is lost), and a window that includes the samples before the kill then
-  // rightly waits until the move has left it.
+  // checkpoint lacks, should the I/O thread have missed some). Converged again within
+  // kReconvergeBoundS of collecting after the restart (counted from the restart's own status,
+  // so a calibration started over from zero is measured the same way).
   const double collected_again_s = reconverged_collecting_s - cp->resume.manoeuvre.collecting_s;
-  std::cout << "converged again after " << collected_again_s << " s of collecting since the checkpoint; "
+  const double since_restart_s = reconverged_collecting_s - restart_collecting_s;
+  std::cout << "converged again after " << collected_again_s << " s of collecting since the checkpoint, "
+            << since_restart_s << " s since the restart (bound " << kReconvergeBoundS << " s); "
             << "stability window not full for " << window_wait_s << " s of it\n";
+  EXPECT_LE(since_restart_s, kReconvergeBoundS) << "the resumed calibration took as long as a fresh one";
   EXPECT_LE(window_wait_s, static_cast<double>(kWindowSamples - std::min(kWindowSamples, cp->resume.window.size())) + 2.0)
       << cp->resume.window.size() << " window samples checkpointed";
   const auto accepted = cal_values(accept_reply->value("new", json::object()));

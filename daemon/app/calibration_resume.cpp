@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "daemon/app/calibration_resume.hpp"
 
+#include <algorithm>
+
 #include "daemon/log/log.hpp"
 
 namespace navd {
@@ -51,6 +53,25 @@ bool CalibrationResumer::on_reply(const EngineReply& r) {
   return true;
 }
 
+std::optional<record::HistoryUpdate> CalibrationResumer::history_update(const NavSnapshot& s,
+                                                                      const CalibrationHistory& history) {
+  // The history follows the telemetry (10 Hz): just after a start it may still hold the
+  // calibration before. Then none is written, and the next one goes whole.
+  if (!history.active() || history.generation() != s.calibration.generation) {
+    handed_.reset();
+    return std::nullopt;
+  }
+  record::HistoryUpdate u;
+  u.replace = !handed_ || handed_->revision != history.revision();
+  const std::uint64_t from = u.replace ? 0 : handed_->end_row;
+  u.history = history.history_since(from);
+  u.oldest_row = history.oldest_row();
+  u.first_row = std::max(from, u.oldest_row);
+  rows_copied_ += u.history.samples.size();
+  handed_ = Handed{history.revision(), history.end_row()};
+  return u;
+}
+
 void CalibrationResumer::tick(const NavSnapshot& s, double now_s, const CalibrationHistory& history) {
   if (pending_id_) return;  // the resume not applied yet
   if (within_s_ > 0.0 && s.calibration.mode == nav::CalibrationMode::Calibrate) {
@@ -62,19 +83,16 @@ void CalibrationResumer::tick(const NavSnapshot& s, double now_s, const Calibrat
     c.resume.manoeuvre = s.calibration.manoeuvre;
     c.resume.convergence_time_s = s.calibration.convergence_time_s;
     c.resume.window = window_.window();
-    c.history = history.history();
-    // The history follows the telemetry (10 Hz): just after a start it may still hold the
-    // calibration before.
-    if (!c.history->active || c.history->generation != s.calibration.generation) c.history.reset();
     if (window_.missed() > missed_reported_) {
       log::warn("calibration checkpoint: {} stability-window samples not seen (I/O thread stalled): a resume would "
                 "refill the window from the newest ones", window_.missed() - missed_reported_);
       missed_reported_ = window_.missed();
     }
-    writer_.offer(c);
+    writer_.offer(std::move(c), history_update(s, history));
     file_may_exist_ = true;
   } else if (file_may_exist_) {
     writer_.discard();  // accepted, rejected or aborted (or resume off): nothing to continue
+    handed_.reset();
     file_may_exist_ = false;
     last_write_s_ = -1e300;
   }

@@ -29,6 +29,7 @@ void CalibrationHistory::restart(const NavSnapshot& snap) {
   generation_ = cal.generation;
   started_ = cal.started;
   head_ = size_ = 0;
+  ++revision_;
   truncated_ = false;
   have_sample_ = false;
   restored_ = false;
@@ -78,6 +79,7 @@ void CalibrationHistory::adopt_restored(const NavSnapshot& snap) {
 }
 
 void CalibrationHistory::shift_times(double dt_s) {
+  ++revision_;
   // The restored rows are the oldest ones in the ring.
   for (std::size_t n = 0; n < restored_rows_; ++n) ring_[(head_ + ring_.size() - size_ + n) % ring_.size()].t_s += dt_s;
 }
@@ -95,6 +97,7 @@ void CalibrationHistory::set_origin(const nav::Geodetic& origin) {
 void CalibrationHistory::push(const Row& row) {
   ring_[head_] = row;
   head_ = (head_ + 1) % ring_.size();
+  ++pushed_;
   if (size_ < ring_.size()) {
     ++size_;
   } else {
@@ -135,7 +138,7 @@ void CalibrationHistory::observe(const NavSnapshot& snap) {
   push(row);
 }
 
-protocol::History CalibrationHistory::history() const {
+protocol::History CalibrationHistory::history_since(std::uint64_t from_row) const {
   protocol::History h;
   h.active = active_;
   h.generation = generation_;
@@ -145,10 +148,12 @@ protocol::History CalibrationHistory::history() const {
   if (!ever_) return h;
   h.started_t_s = started_.s();
   h.origin = {deg(origin_.lat_rad), deg(origin_.lon_rad), origin_.h_m};
-  h.samples.reserve(size_);
-  h.track.reserve(size_);
-  const std::size_t first = (head_ + ring_.size() - size_) % ring_.size();
-  for (std::size_t n = 0; n < size_; ++n) {
+  const std::size_t skip = from_row > oldest_row() ? static_cast<std::size_t>(std::min<std::uint64_t>(from_row - oldest_row(), size_)) : 0;
+  const std::size_t rows = size_ - skip;
+  h.samples.reserve(rows);
+  h.track.reserve(rows);
+  const std::size_t first = (head_ + ring_.size() - size_ + skip) % ring_.size();
+  for (std::size_t n = 0; n < rows; ++n) {
     const Row& row = ring_[(first + n) % ring_.size()];
     h.samples.push_back({row.t_s, row.params});
     h.track.push_back({row.t_s, row.north_m, row.east_m, row.heading_deg});

@@ -6,6 +6,7 @@
 #pragma once
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -22,12 +23,25 @@ class CalibrationHistory {
   explicit CalibrationHistory(double period_s, std::size_t capacity = 0);
 
   void observe(const NavSnapshot& snap);
-  protocol::History history() const;
+  protocol::History history() const { return history_since(0); }
+  /// The same with only the rows numbered `from_row` and later (rows are numbered in the order
+  /// they were sampled, over every calibration of this object; those that left the ring are not).
+  protocol::History history_since(std::uint64_t from_row) const;
+  /// The number the next row sampled will have.
+  std::uint64_t end_row() const { return pushed_; }
+  /// The number of the oldest row in the ring.
+  std::uint64_t oldest_row() const { return pushed_ - size_; }
+  /// Changes when rows already sampled change or go other than by the ring's overwriting (a new
+  /// calibration, a restore, a time shift): rows taken at an older revision are taken again.
+  std::uint64_t revision() const { return revision_; }
   /// The history checkpointed before a navd restart: taken over (instead of starting empty) by
   /// the first resumed calibration observed, its times moved to the new process's time base
   /// (the same time since the calibration started) and resumed_t_s set where it ends.
   void restore(protocol::History h);
 
+  /// A calibration runs, and its generation (the history()'s fields, without copying the rows).
+  bool active() const { return active_; }
+  std::uint32_t generation() const { return generation_; }
   std::size_t size() const { return size_; }
   std::size_t capacity() const { return ring_.size(); }
 
@@ -46,6 +60,8 @@ class CalibrationHistory {
   double period_s_;
   std::vector<Row> ring_;
   std::size_t head_ = 0, size_ = 0;
+  std::uint64_t pushed_ = 0;    ///< rows sampled (or restored) so far
+  std::uint64_t revision_ = 0;
   bool truncated_ = false;
   bool active_ = false;
   bool ever_ = false;

@@ -11,7 +11,8 @@ add_library(navd_record STATIC
   calibration_store.cpp
   calibration_checkpoint.cpp
   durable_file.cpp
-  checkpoint_writer.cpp)
+  checkpoint_writer.cpp
+  history_update.cpp)
 target_include_directories(navd_record PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(navd_record
   PUBLIC nav navd_protocol Boost::boost Threads::Threads

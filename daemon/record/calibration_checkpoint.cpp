@@ -272,6 +272,10 @@ std::int64_t unix_now_ns() {
 }
 
 std::string checkpoint_to_toml(const CalibrationCheckpoint& c) {
+  return checkpoint_to_toml(c, c.history ? &*c.history : nullptr);
+}
+
+std::string checkpoint_to_toml(const CalibrationCheckpoint& c, const protocol::History* history) {
   const nav::DvlCalibration& e = c.resume.estimate;
   const nav::ManoeuvreProgress& m = c.resume.manoeuvre;
   toml::table root;
@@ -297,7 +301,7 @@ std::string checkpoint_to_toml(const CalibrationCheckpoint& c) {
   out << "# navd: the DVL calibration in progress, to continue it after a restart.\n"
       << root << "\n";
   if (!c.resume.window.empty()) out << window_toml(c.resume.window);
-  if (c.history) out << history_toml(*c.history);
+  if (history) out << history_toml(*history);
   out << "\n"
       << "# Must stay the last table: a file cut short is detected by its absence.\n"
       << "[end]\ncomplete = true\n";
@@ -373,6 +377,10 @@ std::optional<CalibrationCheckpoint> checkpoint_from_toml(std::string_view text,
 }
 
 std::string save_checkpoint(const std::string& path, const CalibrationCheckpoint& c) {
+  return save_checkpoint(path, c, c.history ? &*c.history : nullptr);
+}
+
+std::string save_checkpoint(const std::string& path, const CalibrationCheckpoint& c, const protocol::History* history) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
@@ -381,7 +389,7 @@ std::string save_checkpoint(const std::string& path, const CalibrationCheckpoint
   if (ec) return "cannot create " + dir.string() + ": " + ec.message();
   std::string text;
   try {
-    text = checkpoint_to_toml(c);
+    text = checkpoint_to_toml(c, history);
   } catch (const std::exception& e) {
     return std::string("cannot format the checkpoint: ") + e.what();
   }

@@ -56,11 +56,15 @@ struct CheckpointLoadResult {
 std::string checkpoint_path(const std::string& state_directory);
 
 std::string checkpoint_to_toml(const CalibrationCheckpoint& c);
+/// The same with the history given apart (null: none); c.history is not read.
+std::string checkpoint_to_toml(const CalibrationCheckpoint& c, const protocol::History* history);
 /// Parses a checkpoint; nullopt with the reason in `error` when anything is missing or wrong.
 std::optional<CalibrationCheckpoint> checkpoint_from_toml(std::string_view text, std::string* error);
 
 /// Atomic write; returns the error text, empty on success. Never throws.
 std::string save_checkpoint(const std::string& path, const CalibrationCheckpoint& c);
+/// The same with the history given apart (null: none); c.history is not read.
+std::string save_checkpoint(const std::string& path, const CalibrationCheckpoint& c, const protocol::History* history);
 /// Reads the checkpoint and takes it only if written at most `max_age_s` before `now_unix_ns`
 /// (and not in the future by more than a clock step's worth).
 CheckpointLoadResult load_checkpoint(const std::string& path, std::int64_t now_unix_ns, double max_age_s);

@@ -16,9 +16,19 @@ CheckpointWriter::~CheckpointWriter() {
 }
 
 void CheckpointWriter::offer(const CalibrationCheckpoint& c) {
+  std::optional<HistoryUpdate> h;
+  if (c.history) h = HistoryUpdate{*c.history, true, 0, 0};
+  CalibrationCheckpoint rest = c;
+  rest.history.reset();
+  offer(std::move(rest), std::move(h));
+}
+
+void CheckpointWriter::offer(CalibrationCheckpoint c, std::optional<HistoryUpdate> history) {
+  c.history.reset();
   {
     std::lock_guard lock(mu_);
-    pending_ = c;
+    pending_ = std::move(c);
+    updates_.push_back(std::move(history));
     discard_pending_ = false;
   }
   cv_.notify_all();
@@ -28,6 +38,7 @@ void CheckpointWriter::discard() {
   {
     std::lock_guard lock(mu_);
     pending_.reset();
+    updates_.push_back(std::nullopt);  // the history goes with the file
     discard_pending_ = true;
   }
   cv_.notify_all();
@@ -43,20 +54,35 @@ std::uint64_t CheckpointWriter::written() const {
   return written_;
 }
 
+void CheckpointWriter::apply(std::vector<std::optional<HistoryUpdate>>& updates) {
+  for (std::optional<HistoryUpdate>& u : updates) {
+    if (!u) {
+      history_.reset();
+      continue;
+    }
+    if (!history_) history_.emplace();
+    extend(*history_, std::move(*u));
+  }
+  updates.clear();
+}
+
 void CheckpointWriter::run() {
   std::unique_lock lock(mu_);
+  std::vector<std::optional<HistoryUpdate>> updates;
   for (;;) {
     cv_.wait(lock, [this] { return stop_ || pending_ || discard_pending_; });
     // On stop the last offered checkpoint is still written: a clean stop keeps it too.
     if (!pending_ && !discard_pending_) return;
     std::optional<CalibrationCheckpoint> c = std::move(pending_);
     pending_.reset();
+    updates.swap(updates_);
     const bool discard = discard_pending_;
     discard_pending_ = false;
     busy_ = true;
     lock.unlock();
+    apply(updates);  // the rows' copying and freeing here, not on the offering thread
     std::string error;
-    if (c) error = save_checkpoint(path_, *c);
+    if (c) error = save_checkpoint(path_, *c, history_ ? &history_->history : nullptr);
     else if (discard) remove_checkpoint(path_, &error);
     lock.lock();
     busy_ = false;

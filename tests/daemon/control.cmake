@@ -28,3 +28,8 @@ gtest_discover_tests(daemon_navctl_test PROPERTIES LABELS daemon)
 add_executable(daemon_calibration_resume_test ${CMAKE_CURRENT_LIST_DIR}/calibration_resume_test.cpp)
 target_link_libraries(daemon_calibration_resume_test PRIVATE navd_app GTest::gtest_main navd_warnings)
 gtest_discover_tests(daemon_calibration_resume_test PROPERTIES LABELS daemon)
+
+# The checkpoint's history handed to its writer as the rows since the checkpoint before.
+add_executable(daemon_checkpoint_history_test ${CMAKE_CURRENT_LIST_DIR}/checkpoint_history_test.cpp)
+target_link_libraries(daemon_checkpoint_history_test PRIVATE navd_app GTest::gtest_main navd_warnings)
+gtest_discover_tests(daemon_checkpoint_history_test PROPERTIES LABELS daemon)

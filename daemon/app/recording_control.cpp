@@ -42,7 +42,12 @@ void RecordingControl::start(std::function<void(bool ok)> then) {
 }
 
 void RecordingControl::begin_checkpoint() {
-  if (!save_channels_ || nav_.snapshot().solution.phase != nav::AlignPhase::Navigating) return;
+  if (!save_channels_) return;
+  if (nav_.snapshot().solution.phase != nav::AlignPhase::Navigating) {
+    log::info("recording: no checkpoint at the file's start (the filter is {}): its replay aligns",
+              nav::to_string(nav_.snapshot().solution.phase));
+    return;
+  }
   if (checkpoint_pending_) {
     // The previous request's answer would be from before this cut: drop it, ask again.
     EngineState stale;
@@ -90,7 +95,10 @@ void RecordingControl::update_prologue(const NavSnapshot& s) {
   nav::Solution sol;
   if (checkpoint_pending_ && nav_.take_state(st, sol)) {
     checkpoint_pending_ = false;
-    if (std::optional<std::string> m = state_marker(sol, st, cut_id_)) recorder_.write_marker(kCommandSource, time_.now(), *m);
+    if (std::optional<std::string> m = state_marker(sol, st, cut_id_)) {
+      recorder_.write_marker(kCommandSource, time_.now(), *m);
+      log::info("recording: the file's exact checkpoint written ({} bytes)", m->size());
+    }
   }
   if (recorder_.stats().file != file_) {
     file_ = recorder_.stats().file;

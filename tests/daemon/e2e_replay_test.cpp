@@ -401,6 +401,9 @@ TEST(E2eReplay, RecordingStartedMidRunReplaysWithoutAligningAgain) {
                                    &replay_log),
             0)
       << replay_log;
+  // The exact checkpoint (state marker version 2), not the nominal-state fallback.
+  EXPECT_NE(replay_log.find("continuing from the recording's checkpoint (its exact state)"), std::string::npos)
+      << replay_log << sys.logs();
   const json summary = json::parse(navd_test::read_file(json_out));
   EXPECT_EQ(summary["final"].value("phase", ""), "navigating");
   const std::vector<Gga> g = ggas(navd_test::read_file(nmea_out));

@@ -5,6 +5,8 @@
 // the sound-speed state running; values that do not fit are refused with the field's name.
 #include <gtest/gtest.h>
 
+#include <chrono>
+#include <cstdio>
 #include <cstring>
 
 #include "nav/eskf.hpp"
@@ -122,6 +124,32 @@ TEST(NavigatorState, ARestoredNavigatorContinuesBitForBit) {
   EXPECT_GT(nominal_only_worst_m, 1e-6);
   EXPECT_EQ(nominal_only.calibration().mode(), CalibrationMode::Navigate);
   EXPECT_EQ(resumed.calibration().mode(), CalibrationMode::Calibrate);
+}
+
+// What the navigation thread pays on request (hold_state: a copy into storage allocated once) and
+// what the I/O thread pays to turn it into values; printed, not asserted (no timing asserts).
+TEST(NavigatorState, CostOfACheckpointIsPrinted) {
+  Feed run;
+  Navigator live(run.cfg);
+  live.initialize(perturbed_start(run.gen.truth(), run.gen));
+  live.calibration().start_calibration(run.gen.truth().t);
+  for (int i = 0; i < 3000; ++i) run.step({&live});
+  HeldNavigatorState held(run.cfg);
+  constexpr int kN = 200;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (int i = 0; i < kN; ++i) live.hold_state(held);
+  const auto t1 = std::chrono::steady_clock::now();
+  NavigatorState st;
+  for (int i = 0; i < kN; ++i) held.save(st);
+  const auto t2 = std::chrono::steady_clock::now();
+  const auto us = [](auto d) { return std::chrono::duration<double, std::micro>(d).count() / kN; };
+  std::printf("hold_state (navigation thread): %.1f us; values (another thread): %.1f us; %zu reals, %zu integers\n",
+              us(t1 - t0), us(t2 - t1), [&] {
+                std::size_t n = 0;
+                for (const auto& [k, v] : st.reals) n += v.size();
+                return n;
+              }(), st.integers.size());
+  EXPECT_EQ(held.solution().t, live.solution().t);
 }
 
 TEST(NavigatorState, ValuesThatDoNotFitAreRefusedByName) {

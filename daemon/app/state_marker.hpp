@@ -16,8 +16,9 @@
 // calibration). A version-2 marker whose exact part does not fit this navd (another layout or
 // configuration, damage) falls back to its version-1 fields, with the reason.
 //
-// Not in either: the clock model (re-established from the recorded PPS edges and GNSS time within
-// a PPS period or two) and the parsers' partial frames at the cut.
+// The I/O side's part (the IMU and UTC clock models, the GNSS decoder's pending GST) is taken at
+// the cut itself and written there as a cut marker (cut_marker); the state marker names it, and a
+// replay drops the records before it. Not carried: the parsers' partial frames at the cut.
 #pragma once
 #include <optional>
 #include <string>

@@ -34,7 +34,8 @@ class EngineSink final : public navd::NavInputSink {
     batch_.clear();
     composer_.compose(snap_, utc_.utc_from_mono(snap_.solution.t.ns), in.t_rx.ns, batch_);
     nmea_bytes += batch_.text.size();
-    ++imu;
+    // A recording's checkpoint every 10 s, as the navigation thread takes it on request.
+    if (++imu % 1000 == 0 && engine_.hold_state()) ++holds;
     return true;
   }
   bool push_aiding(const navd::AidingInput& in) override {
@@ -42,7 +43,7 @@ class EngineSink final : public navd::NavInputSink {
     ++aiding;
     return true;
   }
-  std::uint64_t imu = 0, aiding = 0, nmea_bytes = 0;
+  std::uint64_t imu = 0, aiding = 0, nmea_bytes = 0, holds = 0;
 
  private:
   navd::NavEngine& engine_;
@@ -81,7 +82,7 @@ TEST(SteadyState, NoHeapAllocationPerSampleOnTheDaemonPath) {
   const std::int64_t end = warm_end + static_cast<std::int64_t>(kMeasured_s * 1e9);
   std::size_t i = 0;
   while (i < chunks.size() && chunks[i].t_ns < warm_end) feed(chunks[i++]);
-  const std::uint64_t imu0 = sink.imu, aiding0 = sink.aiding, nmea0 = sink.nmea_bytes;
+  const std::uint64_t imu0 = sink.imu, aiding0 = sink.aiding, nmea0 = sink.nmea_bytes, holds0 = sink.holds;
   const std::uint64_t before = test_support::heap_allocations();
   while (i < chunks.size() && chunks[i].t_ns < end) feed(chunks[i++]);
   const std::uint64_t allocations = test_support::heap_allocations() - before;
@@ -89,6 +90,7 @@ TEST(SteadyState, NoHeapAllocationPerSampleOnTheDaemonPath) {
   EXPECT_GT(sink.imu - imu0, static_cast<std::uint64_t>(kMeasured_s * 90));
   EXPECT_GT(sink.aiding - aiding0, static_cast<std::uint64_t>(kMeasured_s * 2));
   EXPECT_GT(sink.nmea_bytes - nmea0, 0u);
+  EXPECT_GE(sink.holds - holds0, 3u) << "too few checkpoints taken to say they do not allocate";
   EXPECT_EQ(allocations, 0u) << static_cast<double>(allocations) / static_cast<double>(sink.imu - imu0)
                              << " heap allocations per IMU sample";
 }

@@ -38,6 +38,7 @@ void RecordingControl::start(std::function<void(bool ok)> then) {
   for (const std::string& m : recording_prologue(start_.stored.current.calibration, nav_.snapshot().solution))
     recorder_.write_marker(kCommandSource, time_.now(), m);
   file_expected_ = true;
+  ++file_generation_;
   begin_checkpoint();
 }
 
@@ -60,6 +61,7 @@ void RecordingControl::begin_checkpoint() {
   const std::int64_t now = time_.now();
   recorder_.write_marker(kCommandSource, now, cut_marker(++cut_id_, channels));
   checkpoint_pending_ = nav_.request_state(now);
+  checkpoint_generation_ = file_generation_;
 }
 
 void RecordingControl::new_file() {
@@ -95,14 +97,19 @@ void RecordingControl::update_prologue(const NavSnapshot& s) {
   nav::Solution sol;
   if (checkpoint_pending_ && nav_.take_state(st, sol)) {
     checkpoint_pending_ = false;
-    if (std::optional<std::string> m = state_marker(sol, st, cut_id_)) {
+    std::optional<std::string> m;
+    if (checkpoint_generation_ == file_generation_) m = state_marker(sol, st, cut_id_);  // else another file's
+    if (m) {
       recorder_.write_marker(kCommandSource, time_.now(), *m);
       log::info("recording: the file's exact checkpoint written ({} bytes)", m->size());
     }
   }
   if (recorder_.stats().file != file_) {
     file_ = recorder_.stats().file;
-    if (!file_expected_ && !file_.empty()) begin_checkpoint();  // rotated by size
+    if (!file_expected_ && !file_.empty()) {  // rotated by size
+      ++file_generation_;
+      begin_checkpoint();
+    }
     file_expected_ = false;
   }
   std::string prologue;

@@ -67,6 +67,8 @@ class RecordingControl {
   SaveChannels save_channels_;
   std::uint64_t cut_id_ = 0;
   bool checkpoint_pending_ = false;
+  std::uint64_t file_generation_ = 0;        ///< bumped at every new file
+  std::uint64_t checkpoint_generation_ = 0;  ///< the file the pending checkpoint is for
   std::string file_;           ///< the recorder's file when last seen
   bool file_expected_ = false;  ///< start() asked for a new file: its checkpoint is begun already
 };

@@ -141,6 +141,9 @@ Opening read_opening(record::LogReader& reader, record::LogEntry first) {
           o.records.erase(o.records.begin(), o.records.begin() + static_cast<std::ptrdiff_t>(it->second.first));
           if (o.checkpoint->exact && o.checkpoint->exact->channels.integers.empty())
             o.checkpoint->exact->channels = std::move(it->second.second);
+        } else if (o.checkpoint->cut_id && o.checkpoint->exact) {
+          o.checkpoint->exact.reset();  // the state of another file's cut
+          o.checkpoint->exact_error = "its cut marker is not in this file";
         }
         break;
       }

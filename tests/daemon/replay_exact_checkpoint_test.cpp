@@ -241,6 +241,17 @@ TEST(ReplayExactCheckpoint, TheSecondFileAloneContinuesAsTheWholeRecording) {
   EXPECT_EQ(fallback.begin()->second.phase, nav::AlignPhase::Navigating);
   EXPECT_EQ(fallback.begin()->second.mode, nav::CalibrationMode::Navigate);
 
+  // A state marker whose cut is not in its file (a checkpoint answered after the recorder moved
+  // on) is not taken as exact: the records before it would be missing.
+  std::vector<Rec> uncut;
+  for (const Rec& r : second)
+    if (r.marker.rfind("state-cut ", 0) != 0) uncut.push_back(r);
+  ASSERT_EQ(uncut.size() + 1, second.size());
+  write(dir / "uncut", uncut, chunks);
+  const Track uncut_track = replay(dir / "uncut");
+  ASSERT_FALSE(uncut_track.empty());
+  EXPECT_EQ(uncut_track.begin()->second.mode, nav::CalibrationMode::Navigate) << "taken as exact without its cut";
+
   // navd --replay of the second file: a fix in the first GGA with a fix after the cut.
   const std::string nmea = dir / "second.nmea";
   ASSERT_EQ(run_command(std::string(NAVD_EXE) + " --replay " + (dir / "second") + " --speed max --nmea-out " + nmea +

@@ -14,6 +14,7 @@
 #include "daemon/config/section_readers.hpp"
 #include "daemon/config/sensor_reader.hpp"
 #include "daemon/config/table_reader.hpp"
+#include "drivers/common/errno_text.hpp"
 
 namespace navd {
 
@@ -140,7 +141,7 @@ ConfigResult load_config(const std::string& path) {
   if (!in) {
     const int err = errno;
     ConfigResult r;
-    r.errors.push_back(ConfigError{path, 0, 0, "", std::string("cannot read configuration file: ") + std::strerror(err)});
+    r.errors.push_back(ConfigError{path, 0, 0, "", std::string("cannot read configuration file: ") + drivers::errno_text(err)});
     return r;
   }
   std::ostringstream text;

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "daemon/core/memory_lock.hpp"
+#include "drivers/common/errno_text.hpp"
 
 #include <sys/mman.h>
 
@@ -12,7 +13,7 @@ namespace navd {
 
 std::string lock_memory() {
   if (::mlockall(MCL_CURRENT | MCL_FUTURE) == 0) return {};
-  return std::string("mlockall not permitted (") + std::strerror(errno) +
+  return std::string("mlockall not permitted (") + drivers::errno_text(errno) +
          "): memory may be paged out under pressure";
 }
 

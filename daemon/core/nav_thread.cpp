@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: Apache-2.0
 #include "daemon/core/nav_thread.hpp"
+#include "drivers/common/errno_text.hpp"
 
 #include <poll.h>
 #include <pthread.h>
@@ -129,14 +130,14 @@ void NavThread::setup_realtime() {
     const int err = pthread_setschedparam(pthread_self(), SCHED_FIFO, &sp);
     if (err != 0 && warn_)
       warn_(std::string("navigation thread: SCHED_FIFO priority ") + std::to_string(rt.priority) +
-            " not permitted (" + std::strerror(err) + "): running with normal scheduling");
+            " not permitted (" + drivers::errno_text(err) + "): running with normal scheduling");
   }
   if (rt.cpu >= 0) {
     cpu_set_t set;
     CPU_ZERO(&set);
     CPU_SET(rt.cpu, &set);
     const int err = pthread_setaffinity_np(pthread_self(), sizeof(set), &set);
-    if (err != 0 && warn_) warn_(std::string("navigation thread: cannot pin to cpu ") + std::to_string(rt.cpu) + ": " + std::strerror(err));
+    if (err != 0 && warn_) warn_(std::string("navigation thread: cannot pin to cpu ") + std::to_string(rt.cpu) + ": " + drivers::errno_text(err));
   }
 }
 

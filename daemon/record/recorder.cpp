@@ -13,6 +13,7 @@
 #include <system_error>
 
 #include "daemon/record/log_naming.hpp"
+#include "drivers/common/errno_text.hpp"
 
 namespace navd::record {
 namespace {
@@ -60,7 +61,7 @@ bool Recorder::open(const std::string& directory, LogHeader header) {
 
 void Recorder::fail(const std::string& what, int err) {
   ++stats_.write_errors;
-  stats_.last_error = what + ": " + std::strerror(err);
+  stats_.last_error = what + ": " + drivers::errno_text(err);
   stats_.active = false;
 }
 

@@ -15,6 +15,7 @@
 
 #include "drivers/common/mono_clock.hpp"
 #include "drivers/tools/decoders.hpp"
+#include "drivers/common/errno_text.hpp"
 
 int main(int argc, char** argv) {
   const auto& decoders = drivers::tools::all_decoders();
@@ -62,7 +63,7 @@ int main(int argc, char** argv) {
   if (input != "-") {
     f = std::fopen(input.c_str(), "rb");
     if (!f) {
-      std::fprintf(stderr, "navdecode: cannot open %s: %s\n", input.c_str(), std::strerror(errno));
+      std::fprintf(stderr, "navdecode: cannot open %s: %s\n", input.c_str(), drivers::errno_text(errno).c_str());
       return 1;
     }
   }

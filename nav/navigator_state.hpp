@@ -40,6 +40,15 @@ class StateArchive {
   virtual void integers(const std::string& name, std::int64_t* v, std::size_t n) = 0;
 };
 
+/// One value of an integral, bool or enum type through the archive's int64 fields.
+template <class T>
+void archive_integer(StateArchive& a, const std::string& name, T& v) {
+  auto x = static_cast<std::int64_t>(v);
+  a.integers(name, &x, 1);
+  v = static_cast<T>(x);
+}
+inline void archive_real(StateArchive& a, const std::string& name, double& v) { a.reals(name, &v, 1); }
+
 class StateWriter final : public StateArchive {
  public:
   explicit StateWriter(NavigatorState& out) : out_(out) {}

@@ -6,16 +6,10 @@
 
 namespace navd {
 
+using nav::archive_integer;
+using nav::archive_real;
+
 namespace {
-
-void real(nav::StateArchive& a, const std::string& name, double& v) { a.reals(name, &v, 1); }
-
-template <class T>
-void integer(nav::StateArchive& a, const std::string& name, T& v) {
-  auto x = static_cast<std::int64_t>(v);
-  a.integers(name, &x, 1);
-  v = static_cast<T>(x);
-}
 
 void time(nav::StateArchive& a, const std::string& name, nav::Time& t) { a.integers(name, &t.ns, 1); }
 
@@ -25,49 +19,49 @@ void vec(nav::StateArchive& a, const std::string& name, nav::Vec3& v) { a.reals(
 
 void NavEngine::visit(nav::StateArchive& a, Scalars& s) {
   vec(a, "stored.misalignment_rad", s.stored.misalignment_rad);
-  real(a, "stored.scale_factor", s.stored.scale_factor);
+  archive_real(a, "stored.scale_factor", s.stored.scale_factor);
   vec(a, "stored.sigma_misalignment_rad", s.stored.sigma_misalignment_rad);
-  real(a, "stored.sigma_scale_factor", s.stored.sigma_scale_factor);
+  archive_real(a, "stored.sigma_scale_factor", s.stored.sigma_scale_factor);
   for (std::size_t k = 0; k < s.last.size(); ++k) {
     LastUpdate& u = s.last[k];
     const std::string p = "last." + std::to_string(k) + ".";
     time(a, p + "t", u.t);
-    integer(a, p + "status", u.status);
+    archive_integer(a, p + "status", u.status);
     if (a.reading() && static_cast<std::size_t>(u.status) >= nav::kUpdateStatuses)
       throw std::invalid_argument(p + "status unknown");
-    real(a, p + "nis", u.nis);
-    integer(a, p + "dof", u.dof);
-    real(a, p + "gate", u.gate);
-    integer(a, p + "seen", u.seen);
+    archive_real(a, p + "nis", u.nis);
+    archive_integer(a, p + "dof", u.dof);
+    archive_real(a, p + "gate", u.gate);
+    archive_integer(a, p + "seen", u.seen);
     time(a, p + "last_accepted", u.last_accepted);
-    integer(a, p + "ever_accepted", u.ever_accepted);
-    real(a, p + "rejected_streak_s", u.rejected_streak_s);
+    archive_integer(a, p + "ever_accepted", u.ever_accepted);
+    archive_real(a, p + "rejected_streak_s", u.rejected_streak_s);
     a.reals(p + "innovation", u.innovation.data(), 3);
     a.reals(p + "innovation_sigma", u.innovation_sigma.data(), 3);
-    integer(a, p + "innovation_dof", u.innovation_dof);
+    archive_integer(a, p + "innovation_dof", u.innovation_dof);
   }
   bool known = s.known_position.has_value();
-  integer(a, "known_position.valid", known);
+  archive_integer(a, "known_position.valid", known);
   double g[3] = {0, 0, 0};
   if (known && !a.reading()) g[0] = s.known_position->lat_rad, g[1] = s.known_position->lon_rad, g[2] = s.known_position->h_m;
   a.reals("known_position", g, 3);
   s.known_position = known ? std::optional<nav::Geodetic>(nav::Geodetic{g[0], g[1], g[2]}) : std::nullopt;
-  integer(a, "alignment_started", s.alignment_started);
-  integer(a, "have_imu", s.have_imu);
+  archive_integer(a, "alignment_started", s.alignment_started);
+  archive_integer(a, "have_imu", s.have_imu);
   time(a, "last_imu_t", s.last_imu_t);
   time(a, "last_imu_rx", s.last_imu_rx);
   bool utc = s.last_imu_utc_ns.has_value();
   std::int64_t utc_ns = utc ? *s.last_imu_utc_ns : 0;
-  integer(a, "last_imu_utc.valid", utc);
+  archive_integer(a, "last_imu_utc.valid", utc);
   a.integers("last_imu_utc_ns", &utc_ns, 1);
   s.last_imu_utc_ns = utc ? std::optional<std::int64_t>(utc_ns) : std::nullopt;
-  integer(a, "gnss_satellites", s.gnss_satellites);
-  real(a, "gnss_hdop", s.gnss_hdop);
-  real(a, "gnss_geoid_separation_m", s.gnss_geoid_separation_m);
-  integer(a, "order", s.order);
-  integer(a, "pending_dropped", s.pending_dropped);
-  integer(a, "imu_gaps", s.imu_gaps);
-  integer(a, "imu_realignments", s.imu_realignments);
+  archive_integer(a, "gnss_satellites", s.gnss_satellites);
+  archive_real(a, "gnss_hdop", s.gnss_hdop);
+  archive_real(a, "gnss_geoid_separation_m", s.gnss_geoid_separation_m);
+  archive_integer(a, "order", s.order);
+  archive_integer(a, "pending_dropped", s.pending_dropped);
+  archive_integer(a, "imu_gaps", s.imu_gaps);
+  archive_integer(a, "imu_realignments", s.imu_realignments);
 }
 
 NavEngine::Scalars NavEngine::scalars() const {

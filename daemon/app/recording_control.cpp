@@ -2,6 +2,7 @@
 #include "daemon/app/recording_control.hpp"
 
 #include <boost/asio/post.hpp>
+#include <chrono>
 #include <filesystem>
 
 #include "daemon/app/command_mapping.hpp"
@@ -97,12 +98,7 @@ void RecordingControl::update_prologue(const NavSnapshot& s) {
   nav::Solution sol;
   if (checkpoint_pending_ && nav_.take_state(st, sol)) {
     checkpoint_pending_ = false;
-    std::optional<std::string> m;
-    if (checkpoint_generation_ == file_generation_) m = state_marker(sol, st, cut_id_);  // else another file's
-    if (m) {
-      recorder_.write_marker(kCommandSource, time_.now(), *m);
-      log::info("recording: the file's exact checkpoint written ({} bytes)", m->size());
-    }
+    if (checkpoint_generation_ == file_generation_) serialize_checkpoint(std::move(st), sol);  // else another file's
   }
   if (recorder_.stats().file != file_) {
     file_ = recorder_.stats().file;
@@ -118,6 +114,24 @@ void RecordingControl::update_prologue(const NavSnapshot& s) {
     prologue += m;
   }
   recorder_.set_file_prologue(kCommandSource, prologue);
+}
+
+void RecordingControl::serialize_checkpoint(EngineState st, const nav::Solution& sol) {
+  // ~180 kB of text takes 10-25 ms: on the I/O thread it would hold back the IMU bytes' stamps.
+  // The marker goes into its file when done, a few records after the cut it names (the replay
+  // looks for it in the file's opening seconds); a newer file by then does not take it.
+  const std::uint64_t generation = file_generation_, cut = cut_id_;
+  serializer_ = std::jthread([this, st = std::move(st), sol, generation, cut] {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::optional<std::string> m = state_marker(sol, st, cut);
+    const double took_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    boost::asio::post(io_, [this, m = std::move(m), generation, took_ms] {
+      if (!m || generation != file_generation_ || !recorder_.recording()) return;
+      recorder_.write_marker(kCommandSource, time_.now(), *m);
+      log::info("recording: the file's exact checkpoint written ({} bytes, serialized in {:.1f} ms off the I/O thread)",
+                m->size(), took_ms);
+    });
+  });
 }
 
 void RecordingControl::flush() {

@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <string>
+#include <thread>
 
 #include <boost/asio/io_context.hpp>
 
@@ -64,6 +66,8 @@ class RecordingControl {
   /// The exact checkpoint of a file (state_marker.hpp): the cut marker (channels, now) and a
   /// request to the navigation thread, whose answer becomes the state marker.
   void begin_checkpoint();
+  /// The navigation thread's answer to the state marker, on a thread of its own.
+  void serialize_checkpoint(EngineState st, const nav::Solution& sol);
   SaveChannels save_channels_;
   std::uint64_t cut_id_ = 0;
   bool checkpoint_pending_ = false;
@@ -71,6 +75,7 @@ class RecordingControl {
   std::uint64_t checkpoint_generation_ = 0;  ///< the file the pending checkpoint is for
   std::string file_;           ///< the recorder's file when last seen
   bool file_expected_ = false;  ///< start() asked for a new file: its checkpoint is begun already
+  std::jthread serializer_;     ///< the latest serialization (joined before the next and at the end)
 };
 
 }  // namespace navd
